@@ -1,0 +1,14 @@
+# One library per concern (see docs/architecture.md). Each library compiles every .cpp
+# in its folder; headers are included as "<library>/<Name>.hpp" from libs/.
+function(mps_add_library name)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/libs)
+    target_link_libraries(${name} PUBLIC ${ARGN})
+endfunction()
+
+foreach(library core geometry mps post vtk)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${library}/CMakeLists.txt)
+        add_subdirectory(${library})
+    endif()
+endforeach()

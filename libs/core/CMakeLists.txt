@@ -1,0 +1,3 @@
+# Dictionaries, the case and its time folders, particle fields and their files,
+# and the command-line conventions every tool shares.
+mps_add_library(mpsCore Eigen3::Eigen Boost::program_options)

@@ -1,0 +1,138 @@
+#pragma once
+// Description
+//     OpenFOAM-syntax dictionaries: the format of every input and output file of the suite.
+//
+//     Reads FoamFile headers, `keyword value;` entries, sub-dictionaries `name { ... }`,
+//     lists `( ... )` and counted lists `N( ... )` (nested), scalars, labels, words,
+//     quoted strings, vectors `(x y z)`, switches (yes/no on/off true/false),
+//     `//` and `/* */` comments, `#include "file"` (relative to the including file)
+//     and `$keyword` / `$sub.keyword` macros (`$:top.keyword` from the top level;
+//     a `$name` standing alone as an entry merges a sub-dictionary).
+//     Entries keep their order and the line they came from, so every error can name
+//     file, line, dictionary path, keyword and what was expected.
+//
+// Usage
+//     const auto dict = Dictionary::readFile(casePath / "system/controlDict");
+//     const scalar endTime = dict.get<scalar>("endTime");
+//     const label interval = dict.getOrDefault<label>("writeInterval", 1);
+//     const auto format = dict.getWord("writeFormat", {"ascii", "binary"}, "ascii");
+
+#include "core/Error.hpp"
+#include "core/Types.hpp"
+
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mps {
+
+// One lexical unit of a primitive entry's value.
+struct Token {
+    enum class Kind { word, string, number, punctuation };
+
+    Kind kind = Kind::word;
+    std::string text;  // a string token holds its text without quotes
+    SourcePosition where;
+};
+
+class Dictionary;
+
+// A keyword with either a sub-dictionary or a list of tokens as its value.
+class Entry {
+public:
+    Entry(std::string keyword, std::vector<Token> tokens, SourcePosition where);
+    Entry(std::string keyword, Dictionary dict, SourcePosition where);
+    Entry(const Entry& other);
+    Entry& operator=(const Entry& other);
+    Entry(Entry&&) noexcept;
+    Entry& operator=(Entry&&) noexcept;
+    ~Entry();
+
+    const std::string& keyword() const { return keyword_; }
+    const SourcePosition& where() const { return where_; }
+    bool isDict() const { return dict_ != nullptr; }
+    const Dictionary& dict() const;        // requires isDict()
+    Dictionary& dict();
+    const std::vector<Token>& tokens() const { return tokens_; }  // empty for a dictionary
+
+private:
+    std::string keyword_;
+    std::vector<Token> tokens_;
+    std::unique_ptr<Dictionary> dict_;
+    SourcePosition where_;
+};
+
+class Dictionary {
+public:
+    Dictionary() = default;
+    // `name` is the dictionary path used in messages ("controlDict", "controlDict.functions.probes").
+    explicit Dictionary(std::string name, SourcePosition where = {});
+
+    static Dictionary readFile(const std::filesystem::path& file);
+    // Parses text as if it were the file `fileName` (includes resolve relative to its folder).
+    static Dictionary parse(std::string_view text, const std::string& fileName);
+
+    const std::string& name() const { return name_; }
+    const SourcePosition& where() const { return where_; }
+
+    bool found(std::string_view keyword) const;
+    bool isDict(std::string_view keyword) const;
+    const Entry* findEntry(std::string_view keyword) const;
+    const Entry& entry(std::string_view keyword) const;        // throws when missing
+    const Dictionary& subDict(std::string_view keyword) const;  // throws when missing or not a dictionary
+    const Dictionary* findDict(std::string_view keyword) const; // nullptr when missing; throws if not a dictionary
+    const std::vector<Entry>& entries() const { return entries_; }  // in file order
+    std::vector<std::string> keywords() const;
+    bool empty() const { return entries_.empty(); }
+
+    // Typed look-ups. Supported T: scalar, label, int, bool (switch), std::string (word or
+    // quoted string), Vector, and std::vector of each of those. A value must use all its
+    // tokens; anything left over is an error naming what was expected.
+    template <class T> T get(std::string_view keyword) const;
+    template <class T> T getOrDefault(std::string_view keyword, const T& defaultValue) const;
+
+    // A word from a fixed set; an unknown word is reported with the closest valid spelling.
+    std::string getWord(std::string_view keyword, std::initializer_list<std::string_view> valid) const;
+    std::string getWord(std::string_view keyword, std::initializer_list<std::string_view> valid,
+                        std::string_view defaultValue) const;
+
+    // Strict sections: every keyword must be one of `valid`; an unknown one is reported with
+    // the closest valid spelling ("did you mean 'endTime'?").
+    void checkKeywords(std::initializer_list<std::string_view> valid) const;
+    void checkKeywords(const std::vector<std::string>& valid) const;
+
+    // An error about `keyword` in this dictionary, positioned at the keyword's line
+    // (or the dictionary's when the keyword is absent). For checks done by callers,
+    // e.g. a value out of range.
+    Error error(std::string_view keyword, const std::string& message) const;
+
+    // Building (for writers): replaces an existing entry of the same keyword in place.
+    template <class T> void set(const std::string& keyword, const T& value);
+    Dictionary& setDict(const std::string& keyword);  // new (or existing) sub-dictionary
+    void add(Entry entry);
+    bool remove(std::string_view keyword);
+
+    // OpenFOAM layout: keywords padded to a column, sub-dictionaries with braces on own lines.
+    std::string toString() const;
+    // Writes banner, FoamFile header (version 2.0, format ascii, class, object) and entries.
+    void writeFile(const std::filesystem::path& file, const std::string& className,
+                   const std::string& objectName) const;
+
+private:
+    std::string name_;
+    SourcePosition where_;
+    std::vector<Entry> entries_;
+};
+
+// The closest of `candidates` to `word` by edit distance, or empty if none is close.
+std::string closestSpelling(std::string_view word, const std::vector<std::string>& candidates);
+
+// The OpenFOAM-style banner and FoamFile header, shared by dictionary and field-file writers.
+std::string foamFileHeader(const std::string& format, const std::string& className,
+                           const std::string& objectName, const std::string& extraEntries = "");
+
+} // namespace mps

@@ -1,0 +1,16 @@
+#pragma once
+// Time folder names exactly as OpenFOAM prints them (Time::timeName): `general` is C++'s
+// default float format (%g-like, trailing zeros dropped: 0, 0.01, 1e-05), `fixed` and
+// `scientific` the iostream formats, each at `timePrecision` significant digits/decimals.
+
+#include "core/Types.hpp"
+
+#include <string>
+
+namespace mps {
+
+enum class TimeFormat { general, fixed, scientific };
+
+std::string timeName(scalar time, TimeFormat format = TimeFormat::general, int precision = 6);
+
+} // namespace mps

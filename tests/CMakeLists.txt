@@ -1,0 +1,24 @@
+# Catch2 test programs, one per library or tool: tests/<folder>/*.cpp -> test_<folder>,
+# declared in tests/<folder>/CMakeLists.txt as mps_add_test(<folder> <libraries>).
+set(MPS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_library(mpsTestMain OBJECT main.cpp)
+target_link_libraries(mpsTestMain PUBLIC Catch2::Catch2)
+
+function(mps_add_test folder)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+    set(name test_${folder})
+    add_executable(${name} ${sources} $<TARGET_OBJECTS:mpsTestMain>)
+    target_link_libraries(${name} PRIVATE Catch2::Catch2 ${ARGN})
+    target_compile_definitions(${name} PRIVATE
+        MPS_TEST_DATA_DIR="${MPS_TEST_DATA_DIR}"
+        MPS_BINARY_DIR="${PROJECT_BINARY_DIR}/bin"
+        MPS_SHARED_DATA_DIR="${MPS_SHARED_DATA_DIR}")
+    add_test(NAME ${folder} COMMAND ${name} --use-colour no)
+    set_tests_properties(${folder} PROPERTIES LABELS ${folder})
+endfunction()
+
+foreach(folder core geometry mps neighbours post vtk applications tutorials stability)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+        add_subdirectory(${folder})
+    endif()
+endforeach()
