@@ -1,8 +1,8 @@
-# Applications grouped as OpenFOAM groups them; each folder holds one tool whose
-# folder name is the executable's name.
-function(mps_add_application folder)
-    get_filename_component(name ${folder} NAME)
-    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+# Applications grouped as OpenFOAM groups them; each folder holds one tool, named after
+# the folder, declared in its CMakeLists.txt as mps_add_application(<libraries>).
+function(mps_add_application)
+    get_filename_component(name ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
     add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN})
 endfunction()
