@@ -1,7 +1,7 @@
 # One library per concern (see docs/architecture.md). Each library compiles every .cpp
-# in its folder; headers are included as "<library>/<Name>.hpp" from libs/.
+# in its folder and sub-folders; headers are included as "<library>/<Name>.hpp" from libs/.
 function(mps_add_library name)
-    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
     add_library(${name} STATIC ${sources})
     target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/libs)
     target_link_libraries(${name} PUBLIC ${ARGN})
