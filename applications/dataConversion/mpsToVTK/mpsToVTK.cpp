@@ -1,0 +1,99 @@
+// Application
+//     mpsToVTK
+//
+// Description
+//     Converts time folders to VTK XML files that ParaView opens as one animated data set:
+//     VTK/<case>_<index>.vtu per time (particles as vertex cells, fields as point data)
+//     and the indexes VTK/<case>.vtu.series and VTK/<case>.pvd with the physical times.
+//     <index> is the time step index of the folder's uniform/time, or else its position
+//     in the case's sorted time list. Re-running replaces what it writes and nothing else;
+//     the indexes keep every earlier conversion whose .vtu still exists.
+//
+// Usage
+//     mpsToVTK [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero]
+//              [-fields '(p U)'] [-ascii] [-type fluid|wall|all]
+//
+//     -fields  an OpenFOAM list of field names (default: every field of the folder)
+//     -ascii   text instead of zlib-compressed binary
+//     -type    fluid: fluid particles only; wall: wall and dummy particles; all (default)
+
+#include "core/Application.hpp"
+#include "core/Dictionary.hpp"
+#include "core/TimeSelection.hpp"
+#include "vtk/CaseToVtk.hpp"
+
+#include <string>
+#include <vector>
+
+namespace {
+
+// `-fields '(p U)'` as OpenFOAM writes word lists; a lone word is taken as a list of one.
+std::vector<std::string> parseFieldList(std::string text)
+{
+    if (text.find('(') == std::string::npos) {
+        text = "(" + text + ")";
+    }
+    return mps::Dictionary::parse("fields " + text + ";", "-fields")
+        .get<std::vector<std::string>>("fields");
+}
+
+std::string relativeToCase(const std::filesystem::path& file, const mps::Case& simulationCase)
+{
+    return file.lexically_relative(simulationCase.root()).generic_string();
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    mps::Application app("mpsToVTK", "Converts time folders to VTK XML files (.vtu, .vtu.series, .pvd)");
+    app.addTimeSelection();
+    namespace po = boost::program_options;
+    app.options().add_options()
+        ("fields", po::value<std::string>(), "only these fields, e.g. '(p U)'")
+        ("ascii", "write ASCII instead of compressed binary VTK files")
+        ("type", po::value<std::string>()->default_value("all"),
+         "particles to write: fluid, wall (wall and dummy) or all");
+
+    return app.run(argc, argv, [](const mps::Arguments& args) {
+        const mps::Case& simulationCase = args.simulationCase();
+
+        mps::CaseToVtkOptions options;
+        if (args.has("fields")) {
+            options.grid.fields = parseFieldList(args.get<std::string>("fields"));
+        }
+        options.grid.types = mps::parseParticleTypeFilter(args.get<std::string>("type"));
+        options.format = args.has("ascii") ? mps::VtkFormat::ascii : mps::VtkFormat::binary;
+
+        const auto available = simulationCase.times();
+        if (available.empty()) {
+            throw mps::Error("no time folders in case " + simulationCase.root().string(),
+                             {simulationCase.root().string(), 0});
+        }
+        const auto selected = mps::selectTimes(available, args.times());
+        if (selected.empty()) {
+            throw mps::Error("no time folder of case " + simulationCase.root().string() +
+                                 " matches the time selection",
+                             {simulationCase.root().string(), 0});
+        }
+
+        mps::CaseToVtk converter(simulationCase, options);
+        try {
+            for (const auto& time : selected) {
+                mps::logInfo("Time: " + time.name);
+                const auto converted = converter.convert(time);
+                mps::logInfo("    particles: " + std::to_string(converted.particles) + " -> " +
+                             relativeToCase(converted.file, simulationCase));
+            }
+        } catch (...) {
+            // What was converted before the failure is complete: keep it listed.
+            converter.writeIndexes();
+            throw;
+        }
+        converter.writeIndexes();
+        mps::logInfo("Series: " + relativeToCase(converter.index().seriesFile(), simulationCase) +
+                     ", " + relativeToCase(converter.index().pvdFile(), simulationCase) + " (" +
+                     std::to_string(converter.index().entries().size()) + " times)");
+        mps::logInfo("End");
+    });
+}

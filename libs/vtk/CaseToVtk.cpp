@@ -1,0 +1,59 @@
+#include "vtk/CaseToVtk.hpp"
+
+#include "core/TimeFolder.hpp"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+
+#include <algorithm>
+
+namespace mps {
+
+CaseToVtk::CaseToVtk(const Case& simulationCase, CaseToVtkOptions options)
+    : case_(simulationCase),
+      options_(std::move(options)),
+      allTimes_(simulationCase.times()),
+      index_(TimeSeriesIndex::read(folder(), simulationCase.name()))
+{
+}
+
+label CaseToVtk::timeIndex(const TimeDirectory& time) const
+{
+    const Dictionary uniform = readUniformTime(case_, time.name);
+    if (uniform.found("index")) {
+        return uniform.get<label>("index");
+    }
+    const auto position = std::ranges::find(allTimes_, time.name, &TimeDirectory::name);
+    return static_cast<label>(position - allTimes_.begin());
+}
+
+std::filesystem::path CaseToVtk::fileFor(const TimeDirectory& time) const
+{
+    return folder() / (case_.name() + "_" + std::to_string(timeIndex(time)) + ".vtu");
+}
+
+ConvertedTime CaseToVtk::convert(const TimeDirectory& time)
+{
+    const ParticleFields particles = readTimeFolder(case_, time.name);
+    const auto grid =
+        makeParticleGrid(particles, options_.grid, {case_.timePath(time.name).string(), 0});
+
+    auto timeValue = vtkSmartPointer<vtkDoubleArray>::New();
+    timeValue->SetName("TimeValue");
+    timeValue->InsertNextValue(time.value);
+    grid->GetFieldData()->AddArray(timeValue);
+
+    const auto file = fileFor(time);
+    std::filesystem::create_directories(file.parent_path());
+    writeVtu(*grid, file, options_.format);
+    index_.insert(file.filename().string(), time.value);
+    return {file, static_cast<std::size_t>(grid->GetNumberOfPoints())};
+}
+
+void CaseToVtk::writeIndexes()
+{
+    index_.removeMissing();
+    index_.write();
+}
+
+} // namespace mps
