@@ -1,0 +1,106 @@
+#include "geometry/Tank.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+namespace {
+
+// Side names by axis and end, as `sides` lists them.
+constexpr std::array<std::array<std::string_view, 2>, 3> sideNames = {{
+    {"left", "right"},
+    {"bottom", "top"},
+    {"back", "front"},
+}};
+
+} // namespace
+
+Tank::Tank(const std::string& name, const Dictionary& dict, int dimension)
+    : Shape(name, dict, dimension, {"min", "max", "layers", "top", "sides"}),
+      dimension_(dimension),
+      inner_(readBounds(dict, dimension)),
+      layers_(dict.get<int>("layers"))
+{
+    if (role() != Role::wall) {
+        throw dict.error("role", "a tank is made of wall particles: its role must be wall "
+                                 "(fill it with a box of role fluid)");
+    }
+    if (layers_ < 1) {
+        throw dict.error("layers", "expected at least 1 wall layer, found " + std::to_string(layers_));
+    }
+
+    if (!dict.found("sides")) {
+        for (int axis = 0; axis < dimension_; ++axis) {
+            walled_[axis] = {true, true};
+        }
+        walled_[1][1] = dict.getWord("top", {"open", "closed"}, "open") == "closed";
+        return;
+    }
+    if (dict.found("top")) {
+        throw dict.error("top", "give either 'top' or 'sides', not both: 'sides' lists every walled side");
+    }
+    std::vector<std::string> valid;
+    for (int axis = 0; axis < dimension_; ++axis) {
+        valid.insert(valid.end(), sideNames[axis].begin(), sideNames[axis].end());
+    }
+    for (const auto& side : dict.get<std::vector<std::string>>("sides")) {
+        const auto known = std::find(valid.begin(), valid.end(), side);
+        if (known == valid.end()) {
+            std::string message = "unknown side '" + side + "'";
+            if (const auto closest = closestSpelling(side, valid); !closest.empty()) {
+                message += "; did you mean '" + closest + "'?";
+            }
+            message += " Sides of a " + std::to_string(dimension_) + "D tank:";
+            for (const auto& name : valid) {
+                message += " " + name;
+            }
+            throw dict.error("sides", message);
+        }
+        const auto position = known - valid.begin();
+        walled_[position / 2][position % 2] = true;
+    }
+    if (std::none_of(walled_.begin(), walled_.end(), [](const auto& ends) { return ends[0] || ends[1]; })) {
+        throw dict.error("sides", "a tank needs at least one walled side");
+    }
+}
+
+std::vector<LatticeSite> Tank::sites(const Lattice& lattice) const
+{
+    const auto inner = sitesInside(lattice, inner_);
+    auto outer = inner;
+    for (int axis = 0; axis < dimension_; ++axis) {
+        if (inner[axis].empty()) {
+            throw Error("tank '" + name() + "': its inner space holds no lattice site along " +
+                            "xyz"[axis] + " (it is narrower than l0 = " + std::to_string(lattice.l0()) +
+                            " there)",
+                        where());
+        }
+        outer[axis].first -= walled_[axis][0] ? layers_ : 0;
+        outer[axis].last += walled_[axis][1] ? layers_ : 0;
+    }
+
+    // A site's layer is how many cells it lies outside the inner space, the largest over
+    // the axes, so corner sites belong to the layer they continue.
+    const auto layerOf = [&](const LatticeIndex& index) {
+        std::int32_t layer = 0;
+        for (int axis = 0; axis < dimension_; ++axis) {
+            layer = std::max({layer, inner[axis].first - index[axis], index[axis] - inner[axis].last});
+        }
+        return layer;
+    };
+
+    std::vector<LatticeSite> sites;
+    for (auto k = outer[2].first; k <= outer[2].last; ++k) {
+        for (auto j = outer[1].first; j <= outer[1].last; ++j) {
+            for (auto i = outer[0].first; i <= outer[0].last; ++i) {
+                const LatticeIndex index{i, j, k};
+                if (const auto layer = layerOf(index); layer > 0) {
+                    sites.push_back({index, layer == 1 ? ParticleType::wall : ParticleType::dummy});
+                }
+            }
+        }
+    }
+    return sites;
+}
+
+} // namespace mps
