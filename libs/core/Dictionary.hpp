@@ -11,6 +11,22 @@
 //     Entries keep their order and the line they came from, so every error can name
 //     file, line, dictionary path, keyword and what was expected.
 //
+//     Decisions where OpenFOAM leaves room (lexical rules: core/DictionaryTokenizer.hpp):
+//     - A keyword given twice: the later one wins (OpenFOAM's default merge mode). A
+//       primitive entry is replaced in place; two sub-dictionaries are merged, key by key.
+//     - Macros are expanded while reading, against what has been read so far: `$name` is
+//       looked up in the current dictionary, then its parents; `$a.b` descends into `a`;
+//       `$:a.b` starts at the top level. In a value the referenced entry's tokens are
+//       spliced in; a value that is only `$dict` copies the sub-dictionary; `$dict` standing
+//       as an entry merges its entries here. Macros inside quoted strings are not expanded.
+//     - `#include "file"` resolves relative to the including file's folder; an include
+//       cycle is an error naming the chain. Other `#` directives are errors.
+//     - A stray `;` between entries is ignored. `[ ]` (dimension sets) are kept as tokens
+//       so files such as constant/g read; no typed look-up interprets them.
+//     - checkKeywords() always accepts `FoamFile`, the header every file carries.
+//     - A sub-dictionary's name is its path from the top ("controlDict.functions.probes");
+//       a dictionary read from a file is named after the file ("controlDict").
+//
 // Usage
 //     const auto dict = Dictionary::readFile(casePath / "system/controlDict");
 //     const scalar endTime = dict.get<scalar>("endTime");
@@ -111,6 +127,7 @@ public:
     Error error(std::string_view keyword, const std::string& message) const;
 
     // Building (for writers): replaces an existing entry of the same keyword in place.
+    // Sub-dictionaries added are renamed to their path below this dictionary.
     template <class T> void set(const std::string& keyword, const T& value);
     Dictionary& setDict(const std::string& keyword);  // new (or existing) sub-dictionary
     void add(Entry entry);
@@ -123,15 +140,27 @@ public:
                    const std::string& objectName) const;
 
 private:
+    std::string childName(std::string_view keyword) const;
+    void rename(const std::string& name);
+    // "keyword 'k' in dictionary 'd': <message>" at `where`.
+    Error errorAt(const SourcePosition& where, std::string_view keyword, const std::string& message) const;
+    Error undefinedKeyword(std::string_view keyword) const;
+
     std::string name_;
     SourcePosition where_;
     std::vector<Entry> entries_;
 };
 
+// The closing line of every file the suite writes.
+extern const char* const foamFileFooter;
+
 // The closest of `candidates` to `word` by edit distance, or empty if none is close.
 std::string closestSpelling(std::string_view word, const std::vector<std::string>& candidates);
 
 // The OpenFOAM-style banner and FoamFile header, shared by dictionary and field-file writers.
+// `extraEntries` are complete entries, one per line (e.g. `arch "LSB;label=64;scalar=64";`),
+// written inside the FoamFile block after `object`. The text ends with the separator line
+// and a blank line, ready for the file's body.
 std::string foamFileHeader(const std::string& format, const std::string& className,
                            const std::string& objectName, const std::string& extraEntries = "");
 
