@@ -34,7 +34,7 @@ scalar readSpacing(const Dictionary& dict)
 
 std::vector<std::unique_ptr<Shape>> readShapes(const Dictionary& dict, int dimension)
 {
-    dict.checkKeywords({"FoamFile", "l0", "dimension", "origin", "shapes"});
+    dict.checkKeywords({"l0", "dimension", "origin", "shapes"});
     const Dictionary& shapesDict = dict.subDict("shapes");
     std::vector<std::unique_ptr<Shape>> shapes;
     for (const auto& entry : shapesDict.entries()) {

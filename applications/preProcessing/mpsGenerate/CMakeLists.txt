@@ -1,0 +1,1 @@
+mps_add_application(mpsGeometry mpsCore)
