@@ -17,7 +17,7 @@ function(mps_add_test folder)
     set_tests_properties(${folder} PROPERTIES LABELS ${folder})
 endfunction()
 
-foreach(folder core geometry mps neighbours post vtk applications tutorials stability)
+foreach(folder core geometry mps neighbours solver post vtk validation tutorials stability)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
         add_subdirectory(${folder})
     endif()

@@ -1,0 +1,134 @@
+"""Metrics of tutorials/validation on synthetic series whose answers are known."""
+
+import math
+import os
+import tempfile
+import unittest
+
+import metrics
+import readers
+import reference
+
+
+def sampled(f, start, end, count):
+    t = [start + (end - start) * k / (count - 1) for k in range(count)]
+    return t, [f(tk) for tk in t]
+
+
+class Interpolation(unittest.TestCase):
+    def test_linear_series_is_reproduced_between_samples(self):
+        t, y = sampled(lambda x: 3 * x + 1, 0, 2, 5)
+        self.assertAlmostEqual(metrics.interpolate(t, y, 1.3), 4.9)
+        self.assertIsNone(metrics.interpolate(t, y, 2.5))
+
+
+class FirstRise(unittest.TestCase):
+    def test_ramp_crosses_threshold_where_expected(self):
+        t, y = sampled(lambda x: max(0.0, x - 2.0), 0, 4, 41)
+        self.assertAlmostEqual(metrics.first_rise(t, y, 0.1), 2.1, places=9)
+
+    def test_never_rising_series_has_no_rise(self):
+        t, y = sampled(lambda x: 0.0, 0, 1, 11)
+        self.assertIsNone(metrics.first_rise(t, y, 0.1))
+
+
+class Peak(unittest.TestCase):
+    def test_peak_of_gaussian_within_window(self):
+        t, y = sampled(lambda x: 2 * math.exp(-(x - 3) ** 2) + math.exp(-(x - 7) ** 2), 0, 10, 1001)
+        when, value = metrics.peak(t, y, 0, 5)
+        self.assertAlmostEqual(when, 3.0, places=9)
+        self.assertAlmostEqual(value, 2.0, places=6)  # the second bump adds exp(-16)
+        when, value = metrics.peak(t, y, 5, 10)
+        self.assertAlmostEqual(when, 7.0, places=9)
+
+    def test_nan_samples_are_ignored(self):
+        self.assertEqual(metrics.peak([0, 1, 2], [1.0, math.nan, 0.5], 0, 2), (0, 1.0))
+
+
+class RmsError(unittest.TestCase):
+    def test_constant_offset_gives_offset(self):
+        t, y = sampled(math.sin, 0, 10, 2001)
+        t_ref, y_ref = sampled(lambda x: math.sin(x) - 0.25, 0, 10, 301)
+        self.assertAlmostEqual(metrics.rms_error(t, y, t_ref, y_ref, 2, 7), 0.25, places=6)
+
+    def test_sine_difference_gives_amplitude_over_sqrt2(self):
+        t, y = sampled(lambda x: 0.0, 0, 100, 11)
+        t_ref, y_ref = sampled(lambda x: math.sin(2 * math.pi * x), 0, 100, 100001)
+        self.assertAlmostEqual(metrics.rms_error(t, y, t_ref, y_ref), 1 / math.sqrt(2), places=4)
+
+    def test_disjoint_series_are_an_error(self):
+        with self.assertRaises(ValueError):
+            metrics.rms_error([0, 1], [0, 0], [5, 6], [0, 0])
+
+
+class Noise(unittest.TestCase):
+    def test_fast_ripple_on_slow_signal_is_measured_alone(self):
+        ripple = 0.1
+
+        def signal(x):
+            return x ** 2 / 10 + ripple * math.sin(2 * math.pi * 50 * x)
+
+        t, y = sampled(signal, 0, 4, 40001)
+        # A window of exactly one ripple period removes it from the low-pass.
+        self.assertAlmostEqual(metrics.noise_rms(t, y, 1 / 50, 1, 3), ripple / math.sqrt(2), places=3)
+
+    def test_smooth_signal_has_no_noise(self):
+        t, y = sampled(lambda x: 2 * x + 1, 0, 1, 1001)
+        self.assertLess(metrics.noise_rms(t, y, 0.05, 0.1, 0.9), 1e-9)
+
+
+    def test_uneven_sampling_keeps_a_linear_signal(self):
+        t = [0.0, 0.01, 0.05, 0.06, 0.2, 0.21, 0.22, 0.5, 0.7, 1.0]
+        y = [4 * tk - 1 for tk in t]
+        smooth = metrics.moving_average(t, y, 0.1)
+        for tk, sk in zip(t, smooth):
+            if 0.05 <= tk <= 0.95:
+                self.assertAlmostEqual(sk, 4 * tk - 1, places=12)
+
+
+class Period(unittest.TestCase):
+    def test_period_of_shifted_sine(self):
+        t, y = sampled(lambda x: 5 + math.sin(2 * math.pi * x / 1.3 + 0.4), 0, 13, 13001)
+        self.assertAlmostEqual(metrics.mean_period(t, y), 1.3, places=4)
+
+    def test_first_mode_deep_and_shallow_limits(self):
+        # Deep water: T = 2 pi / sqrt(g k); shallow water: T = 2 L / sqrt(g h).
+        self.assertAlmostEqual(metrics.sloshing_first_mode_period(1.0, 50.0),
+                               2 * math.pi / math.sqrt(9.81 * math.pi), places=9)
+        self.assertAlmostEqual(metrics.sloshing_first_mode_period(100.0, 0.01) /
+                               (2 * 100.0 / math.sqrt(9.81 * 0.01)), 1.0, places=5)
+
+
+class Readers(unittest.TestCase):
+    def test_probe_file_with_nan_and_restart_folders(self):
+        with tempfile.TemporaryDirectory() as case:
+            for start, rows in (("0", [(0.0, 1.0, "NaN"), (0.1, 2.0, 3.0), (0.2, 9.0, 9.0)]),
+                                ("0.15", [(0.2, 4.0, 5.0), (0.3, 6.0, 7.0)])):
+                folder = os.path.join(case, "postProcessing", "probes", start)
+                os.makedirs(folder)
+                with open(os.path.join(folder, "p"), "w") as f:
+                    f.write("# Probe 0 (1 0 0)\n# Probe 1 (2 0 0)\n#       Probe    0    1\n#       Time\n")
+                    for row in rows:
+                        f.write("%s %s %s\n" % row)
+            t, series = readers.sampler_series(case, "probes", "p")
+            self.assertEqual(t, [0.0, 0.1, 0.2, 0.3])
+            self.assertEqual(series[0], [1.0, 2.0, 4.0, 6.0])
+            self.assertTrue(math.isnan(series[1][0]))
+
+    def test_bad_row_names_file_and_line(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".dat", delete=False) as f:
+            f.write("# x y\n1 2\n3 oops\n")
+        try:
+            with self.assertRaisesRegex(ValueError, r"\.dat:3: expected numbers"):
+                readers.read_columns(f.name)
+        finally:
+            os.unlink(f.name)
+
+    def test_lobovsky_sensor_one_rises_where_the_data_readme_says(self):
+        t, p = readers.lobovsky_pressure(1)
+        self.assertAlmostEqual(metrics.first_rise(t, p, reference.LOBOVSKY_RISE_THRESHOLD),
+                               reference.LOBOVSKY_FIRST_RISE, places=2)
+
+
+if __name__ == "__main__":
+    unittest.main()

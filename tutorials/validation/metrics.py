@@ -1,0 +1,104 @@
+"""Accuracy metrics for the validation scripts: pure Python, so any python3 runs them.
+
+Series are (t, y) pairs of equal-length sequences with t increasing. Every function is
+tested on synthetic series with known answers in tests/validation/test_metrics.py.
+"""
+
+import bisect
+import math
+
+
+def interpolate(t, y, at):
+    """Linear interpolation of the series (t, y) at time `at`; None outside its range."""
+    if not t or at < t[0] or at > t[-1]:
+        return None
+    k = bisect.bisect_left(t, at)
+    if t[k] == at:
+        return y[k]
+    t0, t1, y0, y1 = t[k - 1], t[k], y[k - 1], y[k]
+    return y0 + (y1 - y0) * (at - t0) / (t1 - t0)
+
+
+def first_rise(t, y, threshold):
+    """First time the series exceeds `threshold`, interpolated between samples; None if never."""
+    for k, value in enumerate(y):
+        if value > threshold:
+            if k == 0:
+                return t[0]
+            t0, t1, y0, y1 = t[k - 1], t[k], y[k - 1], y[k]
+            return t0 + (threshold - y0) * (t1 - t0) / (y1 - y0)
+    return None
+
+
+def peak(t, y, start, end):
+    """(time, value) of the largest sample with start <= t <= end; None if there is none."""
+    best = None
+    for tk, yk in zip(t, y):
+        if start <= tk <= end and not math.isnan(yk) and (best is None or yk > best[1]):
+            best = (tk, yk)
+    return best
+
+
+def rms_error(t, y, t_ref, y_ref, start=-math.inf, end=math.inf):
+    """RMS of y - y_ref at the reference times within [start, end] that both series cover."""
+    squares = []
+    for tk, rk in zip(t_ref, y_ref):
+        if start <= tk <= end:
+            value = interpolate(t, y, tk)
+            if value is not None and not math.isnan(value) and not math.isnan(rk):
+                squares.append((value - rk) ** 2)
+    if not squares:
+        raise ValueError("the series share no time within [%g, %g]" % (start, end))
+    return math.sqrt(sum(squares) / len(squares))
+
+
+def moving_average(t, y, window):
+    """Centred moving average of the piecewise-linear series over `window` (time units):
+    the low-pass of the series. It integrates in time, so uneven sampling (adjustable time
+    steps) is weighted correctly and a linear signal is reproduced exactly; near the ends
+    the window is clipped to the series."""
+    cumulative = [0.0]
+    for k in range(1, len(t)):
+        cumulative.append(cumulative[-1] + (t[k] - t[k - 1]) * (y[k] + y[k - 1]) / 2)
+
+    def integral_to(x):
+        k = min(max(bisect.bisect_right(t, x), 1), len(t) - 1)
+        slope = (y[k] - y[k - 1]) / (t[k] - t[k - 1])
+        dx = x - t[k - 1]
+        return cumulative[k - 1] + dx * (y[k - 1] + slope * dx / 2)
+
+    averaged = []
+    for tk in t:
+        lo, hi = max(t[0], tk - window / 2), min(t[-1], tk + window / 2)
+        averaged.append((integral_to(hi) - integral_to(lo)) / (hi - lo))
+    return averaged
+
+
+def noise_rms(t, y, window, start=-math.inf, end=math.inf):
+    """RMS of the series minus its moving average, over the samples within [start, end]:
+    the high-frequency fluctuation that particle methods add to a pressure signal."""
+    smooth = moving_average(t, y, window)
+    squares = [(yk - sk) ** 2 for tk, yk, sk in zip(t, y, smooth) if start <= tk <= end]
+    if not squares:
+        raise ValueError("no sample within [%g, %g]" % (start, end))
+    return math.sqrt(sum(squares) / len(squares))
+
+
+def mean_period(t, y):
+    """Mean period from the upward crossings of the series' mean, interpolated in time;
+    None when there are fewer than two crossings."""
+    mean = sum(y) / len(y)
+    crossings = []
+    for k in range(1, len(y)):
+        a, b = y[k - 1] - mean, y[k] - mean
+        if a < 0 <= b:
+            crossings.append(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a))
+    if len(crossings) < 2:
+        return None
+    return (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+
+
+def sloshing_first_mode_period(length, depth, g=9.81):
+    """Linear first-mode period of a rectangular tank: 2 pi / sqrt(g k tanh(k h)), k = pi / L."""
+    k = math.pi / length
+    return 2 * math.pi / math.sqrt(g * k * math.tanh(k * depth))

@@ -1,0 +1,22 @@
+"""Published summary figures the validation compares against, with their sources.
+Measured time series are read in place from ../shared/data (readers.py), never copied."""
+
+# Lobovsky, Botia-Vera, Castellana, Mas-Soler, Souto-Iglesias (2014), J. Fluids Struct. 48,
+# table 2: first-impact peak P* = p/(rho g H) over 100 repetitions, H = 300 mm:
+# sensor -> (median, 2.5 % quantile, 97.5 % quantile).
+LOBOVSKY_PEAKS = {
+    1: (3.12, 2.56, 4.46),
+    2: (1.96, 1.82, 2.16),
+    3: (1.49, 1.36, 1.69),
+    4: (1.03, 0.82, 1.24),
+}
+
+# Sensor heights above the bed on the downstream wall (x = 1.610 m), in metres.
+LOBOVSKY_SENSOR_HEIGHTS = {1: 0.003, 2: 0.015, 3: 0.030, 4: 0.080}
+
+# First rise (P* > 0.1) at sensor 1 in the shipped run, as t* = t sqrt(g/H).
+LOBOVSKY_FIRST_RISE = 2.444
+LOBOVSKY_RISE_THRESHOLD = 0.1
+
+LOBOVSKY_H = 0.3       # m, initial column height
+LOBOVSKY_RHO = 997.0   # kg/m3, as the paper's statistics use
