@@ -35,8 +35,8 @@ std::filesystem::path CaseToVtk::fileFor(const TimeDirectory& time) const
 ConvertedTime CaseToVtk::convert(const TimeDirectory& time)
 {
     const ParticleFields particles = readTimeFolder(case_, time.name);
-    const auto grid =
-        makeParticleGrid(particles, options_.grid, {case_.timePath(time.name).string(), 0});
+    const auto grid = makeParticleGrid(particles, options_.grid,
+                                       "time folder '" + case_.timePath(time.name).string() + "'");
 
     auto timeValue = vtkSmartPointer<vtkDoubleArray>::New();
     timeValue->SetName("TimeValue");

@@ -1,5 +1,7 @@
 #include "vtk/ParticleGrid.hpp"
 
+#include "core/Error.hpp"
+
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
@@ -116,7 +118,7 @@ bool passes(ParticleTypeFilter filter, label type)
 
 std::vector<std::string> selectedFields(const ParticleFields& particles,
                                         const ParticleGridOptions& options,
-                                        const SourcePosition& source)
+                                        const std::string& origin)
 {
     std::vector<std::string> available;
     for (const auto& name : particles.names()) {
@@ -133,10 +135,8 @@ std::vector<std::string> selectedFields(const ParticleFields& particles,
             continue;
         }
         if (!particles.has(name)) {
-            const std::string origin = source.file.empty() ? "the particle fields" : source.file;
-            throw Error("field '" + name + "' not found in " + origin + "; available fields: (" +
-                            joined(available) + ")",
-                        source);
+            throw Error(origin + " has no field '" + name + "' to convert; available fields: (" +
+                        joined(available) + ")");
         }
         selected.push_back(name);
     }
@@ -145,9 +145,9 @@ std::vector<std::string> selectedFields(const ParticleFields& particles,
 
 vtkSmartPointer<vtkUnstructuredGrid> makeParticleGrid(const ParticleFields& particles,
                                                       const ParticleGridOptions& options,
-                                                      const SourcePosition& source)
+                                                      const std::string& origin)
 {
-    const auto fields = selectedFields(particles, options, source);
+    const auto fields = selectedFields(particles, options, origin);
     const auto kept = keptParticles(particles, options.types);
     const auto count = static_cast<vtkIdType>(kept.size());
 

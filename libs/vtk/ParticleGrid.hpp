@@ -16,7 +16,6 @@
 //     options.types = mps::ParticleTypeFilter::fluid;
 //     const auto grid = mps::makeParticleGrid(particles, options);
 
-#include "core/Error.hpp"
 #include "core/ParticleFields.hpp"
 
 #include <vtkSmartPointer.h>
@@ -44,14 +43,14 @@ struct ParticleGridOptions {
 
 // The names of the fields `options` selects from `particles`, in registration order when
 // all are selected, in the requested order otherwise, without `position` and duplicates.
-// A requested field that is not registered is an Error naming `source` (for instance the
-// time folder the fields came from) and listing the available fields.
+// A requested field that is not registered is an Error naming `origin` (where the fields
+// came from, e.g. "time folder 'damBreak/0.1'") and listing the available fields.
 std::vector<std::string> selectedFields(const ParticleFields& particles,
                                         const ParticleGridOptions& options,
-                                        const SourcePosition& source = {});
+                                        const std::string& origin = "the particle set");
 
 vtkSmartPointer<vtkUnstructuredGrid> makeParticleGrid(const ParticleFields& particles,
                                                       const ParticleGridOptions& options = {},
-                                                      const SourcePosition& source = {});
+                                                      const std::string& origin = "the particle set");
 
 } // namespace mps

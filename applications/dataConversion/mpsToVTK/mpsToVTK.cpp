@@ -62,7 +62,11 @@ int main(int argc, char* argv[])
         if (args.has("fields")) {
             options.grid.fields = parseFieldList(args.get<std::string>("fields"));
         }
-        options.grid.types = mps::parseParticleTypeFilter(args.get<std::string>("type"));
+        try {
+            options.grid.types = mps::parseParticleTypeFilter(args.get<std::string>("type"));
+        } catch (const mps::Error& bad) {
+            throw mps::Error("option -type: " + bad.message());
+        }
         options.format = args.has("ascii") ? mps::VtkFormat::ascii : mps::VtkFormat::binary;
 
         const auto available = simulationCase.times();
@@ -78,16 +82,20 @@ int main(int argc, char* argv[])
         }
 
         mps::CaseToVtk converter(simulationCase, options);
+        std::size_t convertedTimes = 0;
         try {
             for (const auto& time : selected) {
                 mps::logInfo("Time: " + time.name);
                 const auto converted = converter.convert(time);
+                ++convertedTimes;
                 mps::logInfo("    particles: " + std::to_string(converted.particles) + " -> " +
                              relativeToCase(converted.file, simulationCase));
             }
         } catch (...) {
             // What was converted before the failure is complete: keep it listed.
-            converter.writeIndexes();
+            if (convertedTimes > 0) {
+                converter.writeIndexes();
+            }
             throw;
         }
         converter.writeIndexes();
