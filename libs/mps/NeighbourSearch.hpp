@@ -3,6 +3,10 @@
 //     Neighbour search strategies, selected by name in system/mpsSchemes
 //     (`neighbourSearch smallCellVerlet;`). A search borrows the positions it is given and
 //     never owns or reorders them; it fills a NeighbourList with every pair r_ij < radius.
+//     The rule is exact and shared: a pair is listed when r_ij^2 < radius^2 in double
+//     precision, r_ij^2 summed as dx^2 + dy^2 (+ dz^2), so every strategy returns the same
+//     pairs and the same cached distances as allPairs; a pair at exactly the radius is not
+//     listed (its weight is zero anyway). In 2D the z components are ignored.
 //       allPairs         brute force, the reference for tests
 //       cellLinked       cells of side >= radius, 3^d cells around each particle
 //       cellVerlet       cells of side radius + skin build a Verlet list; refined from it
@@ -13,9 +17,17 @@
 // Usage (system/mpsSchemes)
 //     neighbourSearch  smallCellVerlet;
 //     neighbourSearchCoeffs { skin 0.5; }   // in units of l0
+//
+//     settings.skin is a length (the caller multiplies by l0). Cells grow with the
+//     particles' bounding box at every cell build, so no domain is needed. The Verlet
+//     strategies rebuild their candidate list exactly when some particle has moved more
+//     than skin/2 since the last build, or the particle count changed; statistics() counts
+//     the builds and times each phase. Rows are in a deterministic order, independent of
+//     the number of OpenMP threads, but not sorted.
 
 #include "core/Types.hpp"
 #include "mps/NeighbourList.hpp"
+#include "mps/NeighbourSearchStatistics.hpp"
 
 #include <memory>
 #include <span>
@@ -42,21 +54,29 @@ public:
 
     const NeighbourList& neighbours() const { return list_; }
     const NeighbourSearchSettings& settings() const { return settings_; }
+    const NeighbourSearchStatistics& statistics() const { return statistics_; }
 
     // A permutation (new index -> old index) that orders particles by cell, so that
     // neighbours are close in memory; the caller applies it to every field, then the next
-    // update rebuilds.
+    // update rebuilds. The default orders by cells of side radius; the strategies order
+    // by their own cells, so that their cell sort then finds the particles already in order.
     virtual std::vector<std::size_t> cellOrder(std::span<const Vector> positions) const;
 
     static std::unique_ptr<NeighbourSearch> New(const std::string& name,
                                                 const NeighbourSearchSettings& settings);
+    // Unknown names throw mps::Error listing the valid ones.
     static std::vector<std::string> names();
 
 protected:
     explicit NeighbourSearch(const NeighbourSearchSettings& settings) : settings_(settings) {}
 
+    // Throws mps::Error naming the strategy and the setting that is out of range.
+    static void checkSettings(const std::string& strategy, const NeighbourSearchSettings& settings,
+                              bool usesL0, bool usesSkin);
+
     NeighbourSearchSettings settings_;
     NeighbourList list_;
+    NeighbourSearchStatistics statistics_;
 };
 
 } // namespace mps

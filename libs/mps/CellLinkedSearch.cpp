@@ -1,0 +1,45 @@
+#include "mps/CellLinkedSearch.hpp"
+
+#include "mps/NeighbourSearchRows.hpp"
+
+namespace mps {
+
+CellLinkedSearch::CellLinkedSearch(const NeighbourSearchSettings& settings) : NeighbourSearch(settings)
+{
+    checkSettings("cellLinked", settings, false, false);
+}
+
+void CellLinkedSearch::update(std::span<const Vector> positions)
+{
+    ++statistics_.updates;
+    if (settings_.dimension == 2) {
+        search<2>(positions);
+    } else {
+        search<3>(positions);
+    }
+}
+
+template <int Dim>
+void CellLinkedSearch::search(std::span<const Vector> positions)
+{
+    {
+        ++statistics_.cellBuilds;
+        NeighbourSearchTimer timer(statistics_.cellBuildSeconds);
+        grid_.build(positions, Dim, settings_.radius * (1 + cellSizeMargin), settings_.radius);
+        neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
+    }
+    ++statistics_.listBuilds;
+    NeighbourSearchTimer timer(statistics_.listBuildSeconds);
+    const scalar radius2 = settings_.radius * settings_.radius;
+    const scalar* x = sorted_.data();
+    neighbourRows::buildOwnRows(list_, grid_.order(), [&](std::size_t s, auto&& emit) {
+        grid_.forEachAround(s, [&](std::size_t b) {
+            const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
+            if (r2 < radius2 && b != s) {
+                emit(b, r2);
+            }
+        });
+    });
+}
+
+} // namespace mps

@@ -1,0 +1,52 @@
+#include "mps/SmallCellDirectSearch.hpp"
+
+namespace mps {
+
+SmallCellDirectSearch::SmallCellDirectSearch(const NeighbourSearchSettings& settings)
+    : NeighbourSearch(settings)
+{
+    checkSettings("smallCellDirect", settings, true, false);
+}
+
+void SmallCellDirectSearch::update(std::span<const Vector> positions)
+{
+    ++statistics_.updates;
+    if (settings_.dimension == 2) {
+        search<2>(positions);
+    } else {
+        search<3>(positions);
+    }
+}
+
+std::vector<std::size_t> SmallCellDirectSearch::cellOrder(std::span<const Vector> positions) const
+{
+    return cellGridOrder(positions, settings_.dimension, settings_.l0 * (1 + cellSizeMargin));
+}
+
+template <int Dim>
+void SmallCellDirectSearch::search(std::span<const Vector> positions)
+{
+    {
+        ++statistics_.cellBuilds;
+        NeighbourSearchTimer timer(statistics_.cellBuildSeconds);
+        grid_.build(positions, Dim, settings_.l0 * (1 + cellSizeMargin), settings_.radius);
+        neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
+    }
+    ++statistics_.listBuilds;
+    NeighbourSearchTimer timer(statistics_.listBuildSeconds);
+    const scalar radius2 = settings_.radius * settings_.radius;
+    const scalar* x = sorted_.data();
+    rowBuilder_.build(
+        list_, grid_.order(),
+        [&](std::size_t s, auto&& emit) {
+            grid_.forEachAbove(s, [&](std::size_t b) {
+                const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
+                if (r2 < radius2) {
+                    emit(b, r2);
+                }
+            });
+        },
+        [&](std::size_t s) { return grid_.reachEnd(s); });
+}
+
+} // namespace mps
