@@ -1,0 +1,130 @@
+#include "post/Probes.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+namespace {
+
+std::vector<std::string> probeKeywords()
+{
+    auto keywords = PostFunction::commonKeywords();
+    keywords.insert(keywords.end(), {"fields", "probeLocations", "method", "radius", "minParticles"});
+    return keywords;
+}
+
+PointSamplerSettings readSettings(const Dictionary& dict, const LatticeInfo& lattice)
+{
+    PointSamplerSettings settings;
+    settings.dimension = lattice.dimension;
+    settings.l0 = lattice.l0;
+    const scalar radius = dict.getOrDefault<scalar>("radius", 2.1);
+    if (!(radius > 0)) {
+        throw dict.error("radius", "expected a positive radius (in units of l0)");
+    }
+    settings.radius = radius * lattice.l0;
+    settings.method = probeMethodFromName(
+        dict.getWord("method", {"weightedAverage", "kernelNormalised", "wallSensor"}, "weightedAverage"));
+    settings.minParticles = dict.getOrDefault<int>("minParticles", -1);
+    if (dict.found("minParticles") && settings.minParticles < 1) {
+        throw dict.error("minParticles", "expected at least 1");
+    }
+    return settings;
+}
+
+// Checks the keywords first, so a misspelt keyword is reported before what it leaves out.
+std::vector<std::string> readFieldNames(const Dictionary& dict)
+{
+    dict.checkKeywords(probeKeywords());
+    auto fields = dict.get<std::vector<std::string>>("fields");
+    if (fields.empty()) {
+        throw dict.error("fields", "expected at least one field name");
+    }
+    return fields;
+}
+
+std::vector<Vector> readLocations(const Dictionary& dict, const LatticeInfo& lattice)
+{
+    auto locations = dict.get<std::vector<Vector>>("probeLocations");
+    if (locations.empty()) {
+        throw dict.error("probeLocations", "expected at least one location");
+    }
+    for (std::size_t i = 0; i < locations.size(); ++i) {
+        if (!lattice.contains(locations[i], lattice.l0)) {
+            throw dict.error("probeLocations",
+                             "probe " + std::to_string(i) + " " + formatValue(locations[i], 6) +
+                                 " is outside the domain " + formatValue(lattice.boundsMin, 6) +
+                                 " - " + formatValue(lattice.boundsMax, 6) +
+                                 " of constant/lattice (enlarged by l0)");
+        }
+    }
+    return locations;
+}
+
+} // namespace
+
+Probes::Probes(const std::string& name, const Dictionary& dict, const PostContext& context)
+    : PostFunction(name, dict),
+      dict_(dict),
+      context_(context),
+      fields_(readFieldNames(dict)),
+      sampler_(readLocations(dict, context.lattice), readSettings(dict, context.lattice))
+{
+}
+
+std::vector<std::string> Probes::headerNotes() const
+{
+    const auto& settings = sampler_.settings();
+    return {"Method " + std::string(probeMethodName(settings.method)) + ", radius " +
+            formatValue(settings.radius, context_.writePrecision) + " m: nan where fewer than " +
+            std::to_string(sampler_.minParticles()) + " fluid particles lie within the radius"};
+}
+
+void Probes::openFiles(const ParticleFields& particles)
+{
+    for (const auto& field : fields_) {
+        if (!particles.has(field)) {
+            auto names = particles.names();
+            names.erase(std::remove(names.begin(), names.end(), "position"), names.end());
+            std::string available;
+            for (const auto& known : names) {
+                available += " " + known;
+            }
+            throw dict_.error("fields", "unknown field '" + field + "'; the particles have:" + available);
+        }
+        const FieldKind kind = particles.kind(field);
+        if (kind != FieldKind::scalar && kind != FieldKind::vector) {
+            throw dict_.error("fields", "field '" + field + "' is a " + kindName(kind) +
+                                            " field; probes sample scalar and vector fields");
+        }
+    }
+    const auto folder = context_.outputFolder(name());
+    for (const auto& field : fields_) {
+        files_.push_back(std::make_unique<SampleFile>(SampleFile::perLocation(
+            folder / field, "Probe", sampler_.points(), context_.writePrecision, headerNotes())));
+    }
+}
+
+void Probes::write(scalar time, const ParticleFields& particles)
+{
+    if (files_.empty()) {
+        openFiles(particles);
+    }
+    sampler_.locate(particles);
+    const int precision = context_.writePrecision;
+    for (std::size_t f = 0; f < fields_.size(); ++f) {
+        std::vector<std::string> values;
+        if (particles.kind(fields_[f]) == FieldKind::scalar) {
+            for (const scalar value : sampler_.sample(particles.get<scalar>(fields_[f]))) {
+                values.push_back(formatValue(value, precision));
+            }
+        } else {
+            for (const Vector& value : sampler_.sample(particles.get<Vector>(fields_[f]))) {
+                values.push_back(formatValue(value, precision));
+            }
+        }
+        files_[f]->writeRow(time, values);
+    }
+}
+
+} // namespace mps

@@ -1,0 +1,60 @@
+#pragma once
+// Description
+//     OpenFOAM's `probes` function object for particles: scalar and vector particle
+//     fields at fixed points, one file per field, postProcessing/<name>/<startTime>/<field>
+//     in OpenFOAM's layout (post/SampleFile.hpp). The value at a point comes from the
+//     fluid particles within `radius` of it by one of the methods of
+//     post/PointSampler.hpp; a point with too little fluid around it is written as `nan`,
+//     and a note line in each file's header says so and gives the threshold.
+//     A restart writes into the folder of its own start time, so earlier output is kept.
+//
+//     Errors (all naming the dictionary and keyword): a field that the particles do not
+//     have or that is not a scalar or vector field, an unknown method, a probe outside the
+//     lattice bounds of constant/lattice (enlarged by one l0, so sensors on the walls are
+//     inside), a non-positive radius.
+//
+// Usage (system/controlDict, functions)
+//     probes
+//     {
+//         type            probes;
+//         fields          (p U);
+//         probeLocations  ((1.61 0.003 0) (1.61 0.015 0));
+//         method          wallSensor;       // weightedAverage (default) | kernelNormalised | wallSensor
+//         radius          2.1;              // in l0 (default 2.1, the number-density radius)
+//         minParticles    1;                // optional; default: see post/PointSampler.hpp
+//         writeControl    timeStep;
+//         writeInterval   1;
+//     }
+
+#include "post/PointSampler.hpp"
+#include "post/PostFunction.hpp"
+#include "post/SampleFile.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+class Probes : public PostFunction {
+public:
+    Probes(const std::string& name, const Dictionary& dict, const PostContext& context);
+
+    void write(scalar time, const ParticleFields& particles) override;
+
+    const PointSampler& sampler() const { return sampler_; }
+    const std::vector<std::string>& fields() const { return fields_; }
+
+private:
+    // Opens the files on the first write, once the particles' fields are known.
+    void openFiles(const ParticleFields& particles);
+    std::vector<std::string> headerNotes() const;
+
+    Dictionary dict_;  // kept for error messages about `fields`
+    PostContext context_;
+    std::vector<std::string> fields_;
+    PointSampler sampler_;
+    std::vector<std::unique_ptr<SampleFile>> files_;  // one per field, in fields_ order
+};
+
+} // namespace mps

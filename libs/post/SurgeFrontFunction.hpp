@@ -1,0 +1,39 @@
+#pragma once
+// Description
+//     The surge front and the column height at the left wall (post/SurgeFront.hpp) as a
+//     function object, written to postProcessing/<name>/<startTime>/surgeFront with the
+//     columns `# Time front height` in the probes layout.
+//
+// Usage (system/controlDict, functions)
+//     front
+//     {
+//         type            surgeFront;
+//         connectDistance 2.1;     // in l0
+//         writeControl    timeStep;
+//         writeInterval   10;
+//     }
+
+#include "post/PostFunction.hpp"
+#include "post/SampleFile.hpp"
+#include "post/SurgeFront.hpp"
+
+#include <memory>
+
+namespace mps {
+
+class SurgeFrontFunction : public PostFunction {
+public:
+    SurgeFrontFunction(const std::string& name, const Dictionary& dict, const PostContext& context);
+
+    void write(scalar time, const ParticleFields& particles) override;
+
+private:
+    PostContext context_;
+    SurgeFrontSettings settings_;
+    std::unique_ptr<SampleFile> file_;
+};
+
+// The surgeFront file layout, shared with mpsFreeSurface's time series.
+std::unique_ptr<SampleFile> newSurgeFrontFile(const std::filesystem::path& file, int precision);
+
+} // namespace mps

@@ -1,0 +1,81 @@
+#include "post/WaveGauges.hpp"
+
+namespace mps {
+
+namespace {
+
+scalar positiveInL0(const Dictionary& dict, const char* keyword, scalar defaultValue, scalar l0)
+{
+    const scalar value = dict.getOrDefault<scalar>(keyword, defaultValue);
+    if (!(value > 0)) {
+        throw dict.error(keyword, "expected a positive length (in units of l0)");
+    }
+    return value * l0;
+}
+
+WaveGaugeSettings readSettings(const Dictionary& dict, const LatticeInfo& lattice)
+{
+    auto keywords = PostFunction::commonKeywords();
+    keywords.insert(keywords.end(),
+                    {"locations", "method", "halfWidth", "connectDistance", "radius", "threshold"});
+    dict.checkKeywords(keywords);
+
+    auto settings = WaveGaugeSettings::defaults(lattice.dimension, lattice.l0);
+    const scalar l0 = lattice.l0;
+    settings.method = dict.getWord("method", {"connected", "numberDensity"}, "connected") == "connected"
+                          ? GaugeMethod::connected
+                          : GaugeMethod::numberDensity;
+    settings.halfWidth = positiveInL0(dict, "halfWidth", settings.halfWidth / l0, l0);
+    settings.connectDistance = positiveInL0(dict, "connectDistance", settings.connectDistance / l0, l0);
+    settings.radius = positiveInL0(dict, "radius", settings.radius / l0, l0);
+    settings.threshold = dict.getOrDefault<scalar>("threshold", settings.threshold);
+    if (!(settings.threshold > 0 && settings.threshold < 1)) {
+        throw dict.error("threshold", "expected a fraction of n0 between 0 and 1");
+    }
+    return settings;
+}
+
+std::vector<Vector> readLocations(const Dictionary& dict, const LatticeInfo& lattice)
+{
+    auto locations = dict.get<std::vector<Vector>>("locations");
+    if (locations.empty()) {
+        throw dict.error("locations", "expected at least one gauge location");
+    }
+    for (std::size_t i = 0; i < locations.size(); ++i) {
+        if (!lattice.contains(locations[i], lattice.l0)) {
+            throw dict.error("locations",
+                             "gauge " + std::to_string(i) + " " + formatValue(locations[i], 6) +
+                                 " is outside the domain " + formatValue(lattice.boundsMin, 6) +
+                                 " - " + formatValue(lattice.boundsMax, 6) +
+                                 " of constant/lattice (enlarged by l0)");
+        }
+    }
+    return locations;
+}
+
+} // namespace
+
+WaveGauges::WaveGauges(const std::string& name, const Dictionary& dict, const PostContext& context)
+    : PostFunction(name, dict),
+      context_(context),
+      sampler_([&] {
+          auto settings = readSettings(dict, context.lattice);
+          return WaveGaugeSampler(readLocations(dict, context.lattice), settings);
+      }())
+{
+}
+
+void WaveGauges::write(scalar time, const ParticleFields& particles)
+{
+    if (!file_) {
+        const auto& settings = sampler_.settings();
+        const std::string note = "Surface height above the location, method " +
+                                 std::string(gaugeMethodName(settings.method)) + "; 0 when dry";
+        file_ = std::make_unique<SampleFile>(
+            SampleFile::perLocation(context_.outputFolder(name()) / "height", "Gauge",
+                                    sampler_.locations(), context_.writePrecision, {note}));
+    }
+    file_->writeRow(time, sampler_.heights(particles));
+}
+
+} // namespace mps

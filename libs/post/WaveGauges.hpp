@@ -1,0 +1,46 @@
+#pragma once
+// Description
+//     Wave gauges as a function object: the free-surface height above each location
+//     (post/WaveGaugeSampler.hpp), written to postProcessing/<name>/<startTime>/height in
+//     the probes layout, with `# Gauge i (x y z)` location lines and a note line giving the
+//     method. A dry gauge reads 0. Locations outside the lattice bounds (enlarged by l0)
+//     are an error. Named after DualSPHysics's gauges; OpenFOAM's `interfaceHeight` is
+//     accepted as a synonym of the type, with the same keywords.
+//
+// Usage (system/controlDict, functions): Lobovsky et al.'s gauges H1-H4, on the bed
+//     gauges
+//     {
+//         type            waveGauges;
+//         locations       ((0.3 0 0) (0.865 0 0) (1.114 0 0) (1.3625 0 0));
+//         method          connected;   // connected (default) | numberDensity
+//         halfWidth       1;           // in l0
+//         connectDistance 2.1;         // in l0
+//         radius          2.1;         // numberDensity: support radius, in l0
+//         threshold       0.5;         // numberDensity: fraction of n0
+//         writeControl    timeStep;
+//         writeInterval   10;
+//     }
+
+#include "post/PostFunction.hpp"
+#include "post/SampleFile.hpp"
+#include "post/WaveGaugeSampler.hpp"
+
+#include <memory>
+
+namespace mps {
+
+class WaveGauges : public PostFunction {
+public:
+    WaveGauges(const std::string& name, const Dictionary& dict, const PostContext& context);
+
+    void write(scalar time, const ParticleFields& particles) override;
+
+    const WaveGaugeSampler& sampler() const { return sampler_; }
+
+private:
+    PostContext context_;
+    WaveGaugeSampler sampler_;
+    std::unique_ptr<SampleFile> file_;
+};
+
+} // namespace mps
