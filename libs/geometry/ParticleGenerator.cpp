@@ -153,10 +153,12 @@ GeneratedParticles ParticleGenerator::generate() const
     });
 
     GeneratedParticles result{lattice_, ParticleFields(placed.size()), std::move(summaries), {}, {}};
+    // Registered before taking the other fields' references, which a registration may move.
+    result.fields.add<label>("shape");
+    auto& shapeIndex = result.fields.get<label>("shape");
     auto& position = result.fields.position();
     auto& U = result.fields.U();
     auto& type = result.fields.type();
-    auto& shapeIndex = result.fields.add<label>("shape");
     for (std::size_t i = 0; i < placed.size(); ++i) {
         const auto& [index, occupant] = placed[i];
         position[i] = lattice_.centre(index);
