@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <array>
+#include <cctype>
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -261,7 +263,7 @@ public:
         if (at_ < text_.size()) {
             throw positionedError(binary, "expected the end of the file after the list of " +
                                               std::to_string(count) + " values, found " +
-                                              describeAt(text_, at_));
+                                              found(binary));
         }
         return data;
     }
@@ -279,6 +281,20 @@ private:
             return Error(message + " (at byte offset " + std::to_string(at_) + ")", SourcePosition{file_, 0});
         }
         return asciiError(at_, message);
+    }
+
+    // What stands at the current position, as text or, in binary data, as one byte.
+    std::string found(bool binary) const
+    {
+        if (!binary || at_ >= text_.size()) {
+            return describeAt(text_, at_);
+        }
+        const auto byte = static_cast<unsigned char>(text_[at_]);
+        if (std::isgraph(byte)) {
+            return "'" + std::string(1, static_cast<char>(byte)) + "'";
+        }
+        constexpr char hex[] = "0123456789abcdef";
+        return std::string("byte 0x") + hex[byte >> 4] + hex[byte & 15];
     }
 
     static FieldData makeField(FieldKind kind)
@@ -338,7 +354,7 @@ private:
     void expectChar(char c, const std::string& what, bool binary = false)
     {
         if (at_ >= text_.size() || text_[at_] != c) {
-            throw positionedError(binary, "expected " + what + ", found " + describeAt(text_, at_));
+            throw positionedError(binary, "expected " + what + ", found " + found(binary));
         }
         ++at_;
     }
@@ -363,26 +379,28 @@ private:
         }
     }
 
-    template <class T> T readNumber(std::size_t index, std::size_t count, const char* what)
+    // `inVector`: a ')' here closes a vector too early, not the list.
+    template <class T> T readNumber(std::size_t index, std::size_t count, const char* what, bool inVector = false)
     {
         skipSpace();
         T value{};
         const char* begin = text_.data() + at_;
         const auto [last, error] = std::from_chars(begin, text_.data() + text_.size(), value);
         if (error != std::errc{} || last == begin) {
-            throwValueProblem(index, count, what);
+            throwValueProblem(index, count, what, inVector);
         }
         at_ = static_cast<std::size_t>(last - text_.data());
         return value;
     }
 
-    [[noreturn]] void throwValueProblem(std::size_t index, std::size_t count, const char* what) const
+    [[noreturn]] void throwValueProblem(std::size_t index, std::size_t count, const char* what,
+                                        bool inVector = false) const
     {
         if (at_ >= text_.size()) {
             throw asciiError(at_, "expected " + std::to_string(count) + " values, file ends after " +
                                       std::to_string(index));
         }
-        if (text_[at_] == ')') {
+        if (text_[at_] == ')' && !inVector) {
             throw asciiError(at_, "expected " + std::to_string(count) + " values, the list closes after " +
                                       std::to_string(index));
         }
@@ -421,7 +439,7 @@ private:
                         expectInVector('(', i, count);
                         Vector v;
                         for (int d = 0; d < 3; ++d) {
-                            v[d] = readNumber<scalar>(i, count, "a vector component");
+                            v[d] = readNumber<scalar>(i, count, "a vector component", true);
                         }
                         expectInVector(')', i, count);
                         values.push_back(v);
