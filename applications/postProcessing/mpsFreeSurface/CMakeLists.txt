@@ -1,0 +1,1 @@
+mps_add_application(mpsPost mpsNumerics mpsCore)

@@ -1,0 +1,120 @@
+// Application
+//     mpsFreeSurface
+//
+// Description
+//     For each selected time folder:
+//     - marks the free-surface particles with the solver's detection (numberDensity or
+//       coveredCircle, settings from system/mpsSchemes; -method overrides the choice) and
+//       writes them as the label field `freeSurface` (1 on the surface, 0 elsewhere) into
+//       the time folder, rewritten atomically with all its fields and uniform/time, in
+//       controlDict's writeFormat, so mpsToVTK shows it;
+//     - writes the surface as an ordered outline (post/SurfaceOutline.hpp) to
+//       postProcessing/freeSurface/<time>/outline.csv and outline.vtp (points in 3D);
+//     - appends the surge front and the column height at the left wall
+//       (post/SurgeFront.hpp) to postProcessing/freeSurface/<first time>/surgeFront
+//       (`# Time front height`, the probes layout).
+//
+// Usage
+//     mpsFreeSurface [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero]
+//                    [-method numberDensity|coveredCircle]
+
+#include "core/Application.hpp"
+#include "core/ControlDict.hpp"
+#include "core/TimeFolder.hpp"
+#include "core/TimeSelection.hpp"
+#include "mps/MpsSchemes.hpp"
+#include "post/FreeSurfaceMarker.hpp"
+#include "post/LatticeInfo.hpp"
+#include "post/SurfaceOutline.hpp"
+#include "post/SurgeFront.hpp"
+#include "post/SurgeFrontFunction.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+mps::MpsSchemes readSchemes(const mps::Arguments& args, const mps::Case& simulationCase)
+{
+    mps::MpsSchemes schemes;
+    if (std::filesystem::exists(simulationCase.system() / "mpsSchemes")) {
+        schemes = mps::MpsSchemes::read(simulationCase.readSystem("mpsSchemes"));
+    }
+    if (args.has("method")) {
+        const auto method = args.get<std::string>("method");
+        if (method == "numberDensity") {
+            schemes.freeSurface.scheme = mps::FreeSurfaceScheme::numberDensity;
+        } else if (method == "coveredCircle") {
+            schemes.freeSurface.scheme = mps::FreeSurfaceScheme::coveredCircle;
+        } else {
+            throw mps::Error("option -method: unknown free-surface method '" + method +
+                             "'; valid methods: numberDensity coveredCircle");
+        }
+    }
+    return schemes;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    mps::Application app("mpsFreeSurface",
+                         "Marks free-surface particles, writes the surface outline and the surge front");
+    app.addTimeSelection();
+    namespace po = boost::program_options;
+    app.options().add_options()(
+        "method", po::value<std::string>(),
+        "free-surface detection: numberDensity or coveredCircle (default: system/mpsSchemes)");
+
+    return app.run(argc, argv, [](const mps::Arguments& args) {
+        const mps::Case& simulationCase = args.simulationCase();
+        const auto lattice = mps::LatticeInfo::read(simulationCase);
+        const auto schemes = readSchemes(args, simulationCase);
+        const auto control = mps::ControlDict::read(simulationCase);
+        const mps::TimeFolderWriteOptions writeOptions{control.writeFormat, control.writePrecision};
+
+        const auto available = simulationCase.times();
+        if (available.empty()) {
+            throw mps::Error("no time folders in case " + simulationCase.root().string());
+        }
+        const auto selected = mps::selectTimes(available, args.times());
+        if (selected.empty()) {
+            throw mps::Error("no time folder of case " + simulationCase.root().string() +
+                             " matches the time selection");
+        }
+        mps::logInfo("Free surface by " + std::string(mps::name(schemes.freeSurface.scheme)));
+
+        const auto output = simulationCase.postProcessing() / "freeSurface";
+        auto frontFile = mps::newSurgeFrontFile(output / selected.front().name / "surgeFront",
+                                                control.writePrecision);
+        const mps::SurgeFrontSettings frontSettings{lattice.dimension, lattice.l0, 0};
+
+        for (const auto& time : selected) {
+            auto particles = mps::readTimeFolder(simulationCase, time.name);
+            const auto uniform = mps::readUniformTime(simulationCase, time.name);
+            const mps::scalar value = uniform.getOrDefault<mps::scalar>("value", time.value);
+
+            const auto flags = mps::markFreeSurface(particles, schemes, lattice.dimension, lattice.l0);
+            mps::LabelField marks(flags.begin(), flags.end());
+            std::size_t surfaceCount = 0;
+            for (const auto flag : flags) {
+                surfaceCount += flag;
+            }
+            particles.insert("freeSurface", std::move(marks));
+            mps::writeTimeFolder(simulationCase, time.name, particles, uniform, writeOptions);
+
+            const auto outline = mps::orderSurface(particles, flags, lattice.dimension, 2.1 * lattice.l0);
+            mps::writeOutlineCsv(outline, output / time.name / "outline.csv", control.writePrecision);
+            mps::writeOutlineVtp(outline, output / time.name / "outline.vtp", control.writePrecision);
+
+            const auto front = mps::measureSurgeFront(particles, frontSettings);
+            frontFile->writeRow(value, std::vector<mps::scalar>{front.front, front.height});
+
+            mps::logInfo("Time = " + time.name + ": " + std::to_string(surfaceCount) +
+                         " free-surface particles, " + std::to_string(outline.chains.size()) +
+                         " outline chains, front " + std::to_string(front.front) + " m, height " +
+                         std::to_string(front.height) + " m");
+        }
+        mps::logInfo("End");
+    });
+}

@@ -1,0 +1,109 @@
+// Application
+//     mpsProbes
+//
+// Description
+//     Runs the post-processing function objects (probes, waveGauges/interfaceHeight,
+//     surgeFront) over existing time folders, as OpenFOAM's `postProcess -func`: the
+//     functions of controlDict's `functions`, or of the file given by -dict (a file with a
+//     `functions { }` dictionary, or with the function dictionaries at its top level).
+//     Every selected time is written, whatever the functions' writeControl; output goes to
+//     postProcessing/<name>/<first selected time>/, in the same files and layout as the
+//     same functions write inside mpsSolve. Function objects that only the solver runs
+//     (e.g. solverStatistics) are skipped with a note.
+//
+// Usage
+//     mpsProbes [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero] [-dict FILE]
+
+#include "core/Application.hpp"
+#include "core/TimeFolder.hpp"
+#include "core/TimeSelection.hpp"
+#include "mps/FunctionObject.hpp"
+#include "post/PostFunction.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+mps::Dictionary readFunctions(const mps::Arguments& args, const mps::Case& simulationCase)
+{
+    if (!args.has("dict")) {
+        return simulationCase.readSystem("controlDict").subDict("functions");
+    }
+    std::filesystem::path file = args.get<std::string>("dict");
+    if (file.is_relative() && !std::filesystem::exists(file)) {
+        file = simulationCase.root() / file;
+    }
+    if (!std::filesystem::exists(file)) {
+        throw mps::Error("option -dict: file '" + args.get<std::string>("dict") + "' not found");
+    }
+    auto dict = mps::Dictionary::readFile(file);
+    if (const auto* functions = dict.findDict("functions")) {
+        return *functions;
+    }
+    return dict;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    mps::Application app("mpsProbes", "Runs probes, wave gauges and the surge front over time folders");
+    app.addTimeSelection();
+    namespace po = boost::program_options;
+    app.options().add_options()(
+        "dict", po::value<std::string>(), "read the function objects from this file instead of controlDict");
+
+    return app.run(argc, argv, [](const mps::Arguments& args) {
+        const mps::Case& simulationCase = args.simulationCase();
+        const auto functions = readFunctions(args, simulationCase);
+
+        const auto available = simulationCase.times();
+        if (available.empty()) {
+            throw mps::Error("no time folders in case " + simulationCase.root().string());
+        }
+        const auto selected = mps::selectTimes(available, args.times());
+        if (selected.empty()) {
+            throw mps::Error("no time folder of case " + simulationCase.root().string() +
+                             " matches the time selection");
+        }
+
+        // Types only the solver knows run inside mpsSolve; anything else unknown is fatal.
+        mps::FunctionObjectRegistry solverTypes;
+        mps::addSolverFunctionObjects(solverTypes);
+        mps::Dictionary postOnly(functions.name(), functions.where());
+        for (const auto& entry : functions.entries()) {
+            if (entry.isDict() && entry.dict().found("type")) {
+                const auto type = entry.dict().get<std::string>("type");
+                if (!mps::isPostFunctionType(type) && solverTypes.has(type)) {
+                    mps::logInfo("Skipping " + entry.keyword() + " (type " + type +
+                                 " runs inside mpsSolve only)");
+                    continue;
+                }
+            }
+            postOnly.add(entry);
+        }
+        const auto context = mps::makePostContext(simulationCase, selected.front().name);
+        const auto objects = mps::newPostFunctions(postOnly, context);
+        if (objects.empty()) {
+            mps::logWarning("no post-processing function objects to run");
+            return;
+        }
+        for (const auto& object : objects) {
+            mps::logInfo("Function object " + object->name() + " -> postProcessing/" + object->name() +
+                         "/" + context.startTimeName);
+        }
+
+        for (const auto& time : selected) {
+            mps::logInfo("Time = " + time.name);
+            const auto particles = mps::readTimeFolder(simulationCase, time.name);
+            // uniform/time holds the exact time the solver had; the folder name is rounded.
+            const auto uniform = mps::readUniformTime(simulationCase, time.name);
+            const mps::scalar value = uniform.getOrDefault<mps::scalar>("value", time.value);
+            for (const auto& object : objects) {
+                object->write(value, particles);
+            }
+        }
+        mps::logInfo("End");
+    });
+}

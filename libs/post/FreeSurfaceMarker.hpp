@@ -1,0 +1,24 @@
+#pragma once
+// Description
+//     Free-surface particles of a stored particle state, found with the solver's own
+//     detection (mps/FreeSurface.hpp: numberDensity or coveredCircle, with the settings of
+//     system/mpsSchemes), so mpsFreeSurface shows what the solver's pressure equation saw.
+//     Candidates are the fluid particles. Wall particles count in the number density and
+//     cover circles; dummy particles only with `wallBoundary dummyParticles` (with the
+//     paper's Neumann walls they take no part), as in the solver's number density.
+//     Differences from the solver's own flags: these are computed on the stored (final)
+//     positions, the solver's on the step's predicted positions.
+
+#include "core/ParticleFields.hpp"
+#include "mps/MpsSchemes.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace mps {
+
+// 1 for every free-surface particle, 0 otherwise.
+std::vector<std::uint8_t> markFreeSurface(const ParticleFields& particles, const MpsSchemes& schemes,
+                                          int dimension, scalar l0);
+
+} // namespace mps
