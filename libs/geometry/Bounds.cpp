@@ -2,6 +2,7 @@
 
 #include "geometry/PointInput.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace mps {
@@ -28,6 +29,20 @@ std::array<IndexRange, 3> sitesInside(const Lattice& lattice, const Bounds& boun
         ranges[axis] = lattice.inside(axis, bounds.min[axis], bounds.max[axis]);
     }
     return ranges;
+}
+
+bool onCellFaces(const Lattice& lattice, const Bounds& bounds)
+{
+    const auto onFace = [&](scalar coordinate, int axis) {
+        const scalar cells = (coordinate - lattice.origin()[axis]) / lattice.l0();
+        return std::abs(cells - std::round(cells)) * lattice.l0() <= lattice.tolerance();
+    };
+    for (int axis = 0; axis < lattice.dimension(); ++axis) {
+        if (!onFace(bounds.min[axis], axis) || !onFace(bounds.max[axis], axis)) {
+            return false;
+        }
+    }
+    return true;
 }
 
 } // namespace mps

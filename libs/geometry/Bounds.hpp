@@ -22,4 +22,8 @@ Bounds readBounds(const Dictionary& dict, int dimension);
 // The index ranges along x, y and z of the sites whose centres lie inside `bounds`.
 std::array<IndexRange, 3> sitesInside(const Lattice& lattice, const Bounds& bounds);
 
+// Whether min and max lie on the lattice's cell faces, so the box holds (max - min) / l0
+// sites per axis.
+bool onCellFaces(const Lattice& lattice, const Bounds& bounds);
+
 } // namespace mps

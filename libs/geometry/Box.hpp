@@ -28,6 +28,7 @@ public:
 
     Vector lowerCorner() const override { return bounds_.min; }
     std::vector<LatticeSite> sites(const Lattice& lattice) const override;
+    bool alignedWith(const Lattice& lattice) const override { return onCellFaces(lattice, bounds_); }
 
 private:
     Bounds bounds_;

@@ -152,7 +152,12 @@ GeneratedParticles ParticleGenerator::generate() const
                std::tie(b.occupant.shape, b.index[2], b.index[1], b.index[0]);
     });
 
-    GeneratedParticles result{lattice_, ParticleFields(placed.size()), std::move(summaries), {}, {}};
+    GeneratedParticles result{lattice_, ParticleFields(placed.size()), std::move(summaries), {}, {}, {}};
+    for (const auto& shape : shapes_) {
+        if (!shape->alignedWith(lattice_)) {
+            result.unaligned.push_back(shape->name());
+        }
+    }
     // Registered before taking the other fields' references, which a registration may move.
     result.fields.add<label>("shape");
     auto& shapeIndex = result.fields.get<label>("shape");

@@ -65,6 +65,8 @@ struct GeneratedParticles {
     std::vector<ShapeSummary> shapes;
     Vector boundsMin = Vector::Zero();  // the particles' bounding box
     Vector boundsMax = Vector::Zero();
+    // Boxes and tanks whose corners are off the lattice's cell faces.
+    std::vector<std::string> unaligned;
 
     std::size_t count(ParticleType type) const;
 };

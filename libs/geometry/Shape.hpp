@@ -49,6 +49,11 @@ public:
     // Every site the shape covers, each once, with the particle type it puts there.
     virtual std::vector<LatticeSite> sites(const Lattice& lattice) const = 0;
 
+    // False when the shape's corners are off the lattice's cell faces, so it holds fewer or
+    // more sites than its size suggests (worth a warning). Outlines such as polygons have
+    // no such expectation.
+    virtual bool alignedWith(const Lattice&) const { return true; }
+
     // Builds the shape of `dict` (the sub-dictionary `name` of `shapes`) by its `type`.
     static std::unique_ptr<Shape> New(const std::string& name, const Dictionary& dict, int dimension);
     static std::vector<std::string> typeNames();

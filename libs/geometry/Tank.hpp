@@ -18,7 +18,7 @@
 //         role    wall;           // a tank is always a wall
 //         min     (0 0 0);        // inner space
 //         max     (1.61 0.6 0);
-//         layers  3;              // 1 wall layer + 2 dummy layers
+//         layers  3;              // required: 1 wall layer + 2 dummy layers
 //         top     open;           // open | closed (default open)
 //         // or instead of `top`, the walled sides:
 //         // sides (left right bottom);   // 3D: also back front
@@ -42,6 +42,7 @@ public:
 
     Vector lowerCorner() const override { return inner_.min; }
     std::vector<LatticeSite> sites(const Lattice& lattice) const override;
+    bool alignedWith(const Lattice& lattice) const override { return onCellFaces(lattice, inner_); }
 
 private:
     int dimension_;

@@ -41,6 +41,19 @@ TEST_CASE("a box holds one particle per lattice cell", "[geometry][box]")
     }
 }
 
+TEST_CASE("boxes off the lattice's cell faces are reported", "[geometry][box]")
+{
+    // Lattice origin (0 0) from the tank; the second box starts half a cell off.
+    const auto particles = generate(generateDict(0.1, 2,
+        "tank { type tank; role wall; min (0 0); max (1 1); layers 1; }\n"
+        "aligned { type box; role fluid; min (0.2 0.1); max (0.5 0.4); }\n"
+        "shifted { type box; role fluid; min (0.55 0.1); max (0.9 0.4); }\n"));
+    CHECK(particles.unaligned == std::vector<std::string>{"shifted"});
+    CHECK(count(particles, ParticleType::fluid, 1) == 9);
+    // Centres at 0.55 (on the face of the box) are outside: 0.65, 0.75, 0.85 remain.
+    CHECK(count(particles, ParticleType::fluid, 2) == 9);
+}
+
 namespace {
 
 // Expected tank particles: the layers*walled cells around n inner cells per axis, and the

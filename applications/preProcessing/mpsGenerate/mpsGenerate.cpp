@@ -35,13 +35,13 @@ const char* const description =
     "                 layers 3;              // first layer wall, the others dummy\n"
     "                 top open; }            // open | closed, or sides (left right bottom top)\n"
     "        column { type box; role fluid; min (0 0 0); max (0.6 0.3 0); U (0 0 0); }\n"
-    "        wedge  { type polygon; role wall; points ((1 0) (1.2 0) (1.1 0.1));\n"
-    "                 fill yes; }            // fill no: a band `layers N` thick (2D only)\n"
+    "        wedge  { type polygon; role wall; points ((1 0) (1.2 0) (1.1 0.1));  // 2D only\n"
+    "                 fill yes; }            // fill no: a band `layers N` thick along the outline\n"
     "    }\n"
     "\n"
     "Particles sit at cell centres (i + 1/2) l0 of one lattice. Where shapes overlap, wall\n"
     "beats dummy beats fluid, and among equals the later shape wins. 0/ is written in\n"
-    "system/controlDict's writeFormat and writePrecision (ascii, precision 10 without one)";
+    "system/controlDict's writeFormat and writePrecision (ascii, precision 10 without one).";
 
 struct Output {
     mps::TimeFolderWriteOptions options;
@@ -93,6 +93,10 @@ void logSummary(const mps::GeneratedParticles& particles)
            << particles.count(mps::ParticleType::dummy) << ")";
     mps::logInfo(totals.str());
     mps::logInfo("Bounding box: " + str(particles.boundsMin, dimension) + " " + str(particles.boundsMax, dimension));
+    for (const auto& name : particles.unaligned) {
+        mps::logWarning("shape '" + name + "' has corners off the lattice's cell faces: it holds the sites whose "
+                        "centres lie inside it, not (max - min)/l0 per axis");
+    }
 }
 
 // Lattice sites are distinct, so this only fails on a bug; checked before anything is written.
@@ -115,7 +119,8 @@ void warnAboutRounding(const mps::GeneratedParticles& particles, const mps::Time
     if (options.format != mps::WriteFormat::ascii) {
         return;
     }
-    const mps::scalar largest = std::max(particles.boundsMin.cwiseAbs().maxCoeff(), particles.boundsMax.cwiseAbs().maxCoeff());
+    const mps::scalar largest =
+        std::max(particles.boundsMin.cwiseAbs().maxCoeff(), particles.boundsMax.cwiseAbs().maxCoeff());
     const mps::scalar rounding = 0.5 * largest * std::pow(10.0, 1 - options.precision);
     if (rounding > 1e-4 * particles.lattice.l0()) {
         std::ostringstream message;
@@ -145,6 +150,5 @@ int main(int argc, char* argv[])
         mps::writeTimeFolder(simulationCase, "0", particles.fields, mps::Dictionary(), output.options);
         std::filesystem::create_directories(simulationCase.constant());
         mps::latticeDictionary(particles).writeFile(simulationCase.constant() / "lattice", "dictionary", "lattice");
-        mps::logInfo("End");
     });
 }
