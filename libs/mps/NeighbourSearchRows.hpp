@@ -38,6 +38,10 @@
 
 namespace mps::neighbourRows {
 
+// Below this many particles a search runs on one thread: starting threads would cost more
+// than they save, and waiting threads spin on a loaded machine.
+inline constexpr std::size_t parallelMinimumParticles = 4096;
+
 inline int threadCount()
 {
 #ifdef _OPENMP
@@ -85,7 +89,7 @@ void gatherSorted(std::span<const Vector> positions, std::span<const std::uint32
                   std::vector<scalar>& sorted)
 {
     sorted.resize(order.size() * Dim);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (order.size() >= parallelMinimumParticles)
     for (std::size_t s = 0; s < order.size(); ++s) {
         for (int c = 0; c < Dim; ++c) {
             sorted[Dim * s + c] = positions[order[s]][c];
@@ -105,7 +109,7 @@ void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, con
 {
     const std::size_t n = order.size();
     list.offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumParticles)
     for (std::size_t s = 0; s < n; ++s) {
         std::size_t count = 0;
         forEach(s, [&](std::size_t, scalar) { ++count; });
@@ -114,7 +118,7 @@ void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, con
     prefixSum(list.offsets);
     list.indices.resize(list.offsets[n]);
     list.distances.resize(list.offsets[n]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumParticles)
     for (std::size_t s = 0; s < n; ++s) {
         std::size_t place = list.offsets[order[s]];
         forEach(s, [&](std::size_t b, scalar r2) {
@@ -138,7 +142,7 @@ public:
         upperCursor_.resize(n);
         windows_.resize(static_cast<std::size_t>(maxThreadCount()));
 
-#pragma omp parallel
+#pragma omp parallel if (n >= parallelMinimumParticles)
         {
             const auto threads = static_cast<std::size_t>(threadCount());
             const auto thread = static_cast<std::size_t>(threadIndex());
@@ -224,7 +228,7 @@ public:
     {
         offsets.assign(n + 1, 0);
         buffers_.resize(static_cast<std::size_t>(maxThreadCount()));
-#pragma omp parallel
+#pragma omp parallel if (n >= parallelMinimumParticles)
         {
             const auto threads = static_cast<std::size_t>(threadCount());
             const auto thread = static_cast<std::size_t>(threadIndex());

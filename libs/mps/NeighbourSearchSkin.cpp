@@ -1,5 +1,7 @@
 #include "mps/NeighbourSearchSkin.hpp"
 
+#include "mps/NeighbourSearchRows.hpp"
+
 #include <algorithm>
 
 namespace mps {
@@ -11,7 +13,7 @@ scalar maxDisplacementSquared(std::span<const Vector> positions, std::span<const
 {
     scalar largest = 0;
     const std::size_t n = positions.size();
-#pragma omp parallel for schedule(static) reduction(max : largest)
+#pragma omp parallel for schedule(static) reduction(max : largest) if (n >= neighbourRows::parallelMinimumParticles)
     for (std::size_t i = 0; i < n; ++i) {
         const Vector d = positions[i] - reference[i];
         const scalar d2 = dimension == 2 ? d[0] * d[0] + d[1] * d[1] : d.squaredNorm();
