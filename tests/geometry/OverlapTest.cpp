@@ -49,7 +49,8 @@ TEST_CASE("a tank's dummy layers never turn an obstacle's wall into dummy", "[ge
         "tank { type tank; role wall; min (0 0); max (1 1); layers 3; }\n",
         "origin (0 0);\n"));
     CHECK(count(particles, ParticleType::wall, 0) == 4);
-    const auto plainTank = generate(generateDict(0.1, 2, "tank { type tank; role wall; min (0 0); max (1 1); layers 3; }\n"));
+    const auto plainTank =
+        generate(generateDict(0.1, 2, "tank { type tank; role wall; min (0 0); max (1 1); layers 3; }\n"));
     CHECK(count(particles, ParticleType::wall, 1) == count(plainTank, ParticleType::wall));
     CHECK(count(particles, ParticleType::dummy, 1) == count(plainTank, ParticleType::dummy) - 4);
     CHECK(particles.fields.size() == plainTank.fields.size());
