@@ -9,7 +9,6 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <optional>
 #include <string_view>
 #include <type_traits>
@@ -96,24 +95,23 @@ template <class T> T byteSwapped(T value)
     return std::bit_cast<T>(bytes);
 }
 
-void appendBinaryValues(std::string& out, const FieldData& data)
+// Straight from the field's memory: a copy of a large field costs more than the write.
+void writeBinaryValues(std::ostream& stream, const FieldData& data)
 {
     std::visit(
         [&](const auto& values) {
             using Value = typename std::decay_t<decltype(values)>::value_type;
-            const std::size_t begin = out.size();
-            out.resize(begin + values.size() * sizeof(Value));
-            if (!values.empty()) {
-                std::memcpy(out.data() + begin, values.data(), values.size() * sizeof(Value));
-            }
-            if constexpr (std::endian::native == std::endian::big) {
+            const std::size_t bytes = values.size() * sizeof(Value);
+            if constexpr (std::endian::native == std::endian::little) {
+                stream.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(bytes));
+            } else {
                 using Component = std::conditional_t<std::is_same_v<Value, label>, label, scalar>;
-                for (std::size_t at = begin; at < out.size(); at += sizeof(Component)) {
-                    Component c;
-                    std::memcpy(&c, out.data() + at, sizeof c);
+                std::vector<Component> swapped(bytes / sizeof(Component));
+                std::memcpy(swapped.data(), values.data(), bytes);
+                for (Component& c : swapped) {
                     c = byteSwapped(c);
-                    std::memcpy(out.data() + at, &c, sizeof c);
                 }
+                stream.write(reinterpret_cast<const char*>(swapped.data()), static_cast<std::streamsize>(bytes));
             }
         },
         data);
@@ -525,12 +523,15 @@ private:
 
 std::string readWholeFile(const fs::path& file)
 {
-    std::ifstream in(file, std::ios::binary);
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in) {
         throw Error("cannot open field file '" + file.string() + "'");
     }
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) {
+    // One read of the known size: streaming character by character is several times slower.
+    std::string text(static_cast<std::size_t>(in.tellg()), '\0');
+    in.seekg(0);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!in) {
         throw Error("cannot read field file '" + file.string() + "'");
     }
     return text;
@@ -548,19 +549,19 @@ void writeFieldFile(const fs::path& file, const std::string& objectName, const F
     const std::size_t count = sizeOf(data);
     out += std::to_string(count);
     out += "\n(";
-    if (binary) {
-        appendBinaryValues(out, data);
-    } else {
+    if (!binary) {
         out.reserve(out.size() + count * (kindOf(data) == FieldKind::vector ? 3 : 1) *
                                      static_cast<std::size_t>(precision + 8));
         out += '\n';
         appendAsciiValues(out, data, precision);
     }
-    out += ")\n\n\n";
-    out += foamFileFooter;
 
     std::ofstream stream(file, std::ios::binary | std::ios::trunc);
     stream.write(out.data(), static_cast<std::streamsize>(out.size()));
+    if (binary) {
+        writeBinaryValues(stream, data);
+    }
+    stream << ")\n\n\n" << foamFileFooter;
     stream.close();
     if (!stream) {
         throw Error("cannot write field file '" + file.string() + "'");
