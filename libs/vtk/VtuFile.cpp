@@ -28,6 +28,7 @@ void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkF
     writer->SetHeaderTypeToUInt64();
     if (format == VtkFormat::ascii) {
         writer->SetDataModeToAscii();
+        writer->SetCompressorTypeToNone();  // the writer compresses by default
     } else {
         writer->SetDataModeToAppended();
         writer->EncodeAppendedDataOff();  // raw bytes: a quarter smaller and faster than base64

@@ -210,6 +210,12 @@ TEST_CASE("an unknown -fields name fails naming the folder and the available fie
                                            "' has no field 'pressure' to convert; "
                                            "available fields: (U p type nd surface)"));
     CHECK_FALSE(fs::exists(tank.root() / "VTK"));
+
+    const auto malformed = test::runMpsToVTK(tank.root(), "-fields '(p'");
+    CHECK(malformed.exitCode == 1);
+    CHECK_THAT(malformed.output,
+               Catch::Contains("option -fields '(p': expected a list of field names such as '(p U)'"));
+    CHECK_FALSE(fs::exists(tank.root() / "VTK"));
 }
 
 TEST_CASE("no time folders, no match, and unreadable fields are fatal and leave no VTK file", "[vtk][tool]")

@@ -28,13 +28,16 @@
 namespace {
 
 // `-fields '(p U)'` as OpenFOAM writes word lists; a lone word is taken as a list of one.
-std::vector<std::string> parseFieldList(std::string text)
+std::vector<std::string> parseFieldList(const std::string& text)
 {
-    if (text.find('(') == std::string::npos) {
-        text = "(" + text + ")";
+    const std::string list = text.find('(') == std::string::npos ? "(" + text + ")" : text;
+    try {
+        return mps::Dictionary::parse("fields " + list + ";", "-fields")
+            .get<std::vector<std::string>>("fields");
+    } catch (const mps::Error& bad) {
+        throw mps::Error("option -fields '" + text + "': expected a list of field names such as "
+                         "'(p U)': " + bad.message());
     }
-    return mps::Dictionary::parse("fields " + text + ";", "-fields")
-        .get<std::vector<std::string>>("fields");
 }
 
 std::string relativeToCase(const std::filesystem::path& file, const mps::Case& simulationCase)
@@ -102,6 +105,5 @@ int main(int argc, char* argv[])
         mps::logInfo("Series: " + relativeToCase(converter.index().seriesFile(), simulationCase) +
                      ", " + relativeToCase(converter.index().pvdFile(), simulationCase) + " (" +
                      std::to_string(converter.index().entries().size()) + " times)");
-        mps::logInfo("End");
     });
 }
