@@ -1,11 +1,13 @@
 #include "vtk/CaseToVtk.hpp"
 
+#include "core/Error.hpp"
 #include "core/TimeFolder.hpp"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 
 #include <algorithm>
+#include <map>
 
 namespace mps {
 
@@ -30,6 +32,22 @@ label CaseToVtk::timeIndex(const TimeDirectory& time) const
 std::filesystem::path CaseToVtk::fileFor(const TimeDirectory& time) const
 {
     return folder() / (case_.name() + "_" + std::to_string(timeIndex(time)) + ".vtu");
+}
+
+void CaseToVtk::checkDistinctFiles(const std::vector<TimeDirectory>& times) const
+{
+    std::map<std::filesystem::path, std::string> converters;
+    for (const auto& time : times) {
+        const auto [earlier, distinct] = converters.emplace(fileFor(time), time.name);
+        if (!distinct) {
+            throw Error("time folders " + earlier->second + " and " + time.name + " of case " +
+                        case_.root().string() + " would both be converted to " +
+                        earlier->first.filename().string() +
+                        " (a uniform/time index equals another folder's position in the time "
+                        "list); give every time folder a uniform/time index, or convert them "
+                        "into separate cases");
+        }
+    }
 }
 
 ConvertedTime CaseToVtk::convert(const TimeDirectory& time)

@@ -52,6 +52,11 @@ public:
     std::filesystem::path folder() const { return case_.root() / "VTK"; }
     std::filesystem::path fileFor(const TimeDirectory& time) const;
 
+    // Two folders of `times` that would convert to the same file (an index from uniform/time
+    // equal to another folder's list position) are an Error naming both, raised before
+    // anything is written.
+    void checkDistinctFiles(const std::vector<TimeDirectory>& times) const;
+
     // Reads the time folder and writes its .vtu; errors name the folder or file and leave
     // no VTK file behind.
     ConvertedTime convert(const TimeDirectory& time);

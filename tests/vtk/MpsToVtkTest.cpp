@@ -101,6 +101,10 @@ TEST_CASE("binary time folders convert bit for bit, with indexes of the physical
     const auto listing = expectedListing({"0", "0.1", "0.2", "0.25"});
     CHECK(test::seriesEntries(vtk / "tank.vtu.series") == listing);
     CHECK(test::pvdEntries(vtk / "tank.pvd") == listing);
+    for (const auto& [file, time] : listing) {
+        CHECK(fs::is_regular_file(vtk / file));
+    }
+    CHECK_THAT(run.output, Catch::Contains("Series: VTK/tank.vtu.series, VTK/tank.pvd (4 times)"));
 }
 
 TEST_CASE("ascii time folders convert within their precision, and -ascii writes text", "[vtk][tool]")
@@ -245,4 +249,23 @@ TEST_CASE("no time folders, no match, and unreadable fields are fatal and leave 
     test::checkGridMatches(*test::readVtu(vtk / "tank_0.vtu"), readTimeFolder(tank.simulationCase(), "0"),
                            allFields, ParticleTypeFilter::all);
     CHECK(test::seriesEntries(vtk / "tank.vtu.series") == expectedListing({"0"}));
+}
+
+TEST_CASE("two folders converting to the same file are an error before anything is written", "[vtk][tool]")
+{
+    test::TemporaryCase tank("tank");
+    tank.writeTime("0", test::sampleParticles(5, 1), WriteFormat::binary);          // position 0
+    tank.writeTime("0.1", test::sampleParticles(5, 2), WriteFormat::binary, 2);     // index 2
+    tank.writeTime("0.2", test::sampleParticles(5, 3), WriteFormat::binary);        // position 2
+
+    const auto run = test::runMpsToVTK(tank.root());
+    INFO(run.output);
+    CHECK(run.exitCode == 1);
+    CHECK_THAT(run.output, Catch::Contains("time folders 0.1 and 0.2 of case " + tank.root().string() +
+                                           " would both be converted to tank_2.vtu"));
+    CHECK_FALSE(fs::exists(tank.root() / "VTK"));
+
+    REQUIRE(test::runMpsToVTK(tank.root(), "-time 0:0.1").exitCode == 0);
+    CHECK(test::seriesEntries(tank.root() / "VTK" / "tank.vtu.series") ==
+          test::ListedTimes{{"tank_0.vtu", 0.0}, {"tank_2.vtu", 0.1}});
 }

@@ -85,6 +85,7 @@ int main(int argc, char* argv[])
         }
 
         mps::CaseToVtk converter(simulationCase, options);
+        converter.checkDistinctFiles(selected);
         std::size_t convertedTimes = 0;
         try {
             for (const auto& time : selected) {
@@ -102,8 +103,9 @@ int main(int argc, char* argv[])
             throw;
         }
         converter.writeIndexes();
+        const std::size_t listed = converter.index().entries().size();
         mps::logInfo("Series: " + relativeToCase(converter.index().seriesFile(), simulationCase) +
                      ", " + relativeToCase(converter.index().pvdFile(), simulationCase) + " (" +
-                     std::to_string(converter.index().entries().size()) + " times)");
+                     std::to_string(listed) + (listed == 1 ? " time)" : " times)"));
     });
 }
