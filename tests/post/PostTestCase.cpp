@@ -50,10 +50,27 @@ ParticleFields hydrostaticTank(scalar l0, scalar width, scalar depth)
     return particles;
 }
 
+namespace {
+
+std::filesystem::path scratchRoot()
+{
+    return std::filesystem::temp_directory_path() / ("mps-test-post-" + std::to_string(::getpid()));
+}
+
+// Removes this test program's scratch folders when it exits.
+struct ScratchCleaner {
+    ~ScratchCleaner()
+    {
+        std::error_code ignored;
+        std::filesystem::remove_all(scratchRoot(), ignored);
+    }
+} scratchCleaner;
+
+} // namespace
+
 std::filesystem::path freshFolder(const std::string& name)
 {
-    const auto folder = std::filesystem::temp_directory_path() /
-                        ("mps-test-post-" + std::to_string(::getpid())) / name;
+    const auto folder = scratchRoot() / name;
     std::filesystem::remove_all(folder);
     std::filesystem::create_directories(folder);
     return folder;
@@ -108,8 +125,7 @@ std::vector<std::string> readLines(const std::filesystem::path& file)
 
 int runTool(const std::string& tool, const std::string& arguments, std::string& output)
 {
-    const auto log = std::filesystem::temp_directory_path() /
-                     ("mps-test-post-" + std::to_string(::getpid())) / (tool + ".log");
+    const auto log = scratchRoot() / (tool + ".log");
     std::filesystem::create_directories(log.parent_path());
     const std::string command = std::string(MPS_BINARY_DIR) + "/" + tool + " " + arguments + " > " +
                                 log.string() + " 2>&1";

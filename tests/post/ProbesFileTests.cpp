@@ -1,0 +1,158 @@
+#include "PostTestCase.hpp"
+#include "core/Dictionary.hpp"
+#include "post/Probes.hpp"
+#include "post/SampleFile.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mps;
+
+namespace {
+
+constexpr scalar l0 = 0.01;
+
+PostContext contextFor(const std::filesystem::path& root, const std::string& startTime)
+{
+    PostContext context;
+    context.caseRoot = root;
+    context.lattice.dimension = 2;
+    context.lattice.l0 = l0;
+    context.lattice.boundsMin = Vector(-0.03, -0.03, 0);
+    context.lattice.boundsMax = Vector(0.43, 0.6, 0);
+    context.startTimeName = startTime;
+    context.writePrecision = 6;
+    return context;
+}
+
+Dictionary probesDict(const std::string& body)
+{
+    return Dictionary::parse(body, "controlDict.functions.probes");
+}
+
+// Still water with uniform pressure and velocity, so every value is known exactly.
+ParticleFields uniformTank(scalar p, const Vector& U)
+{
+    auto particles = test::hydrostaticTank(l0, 0.4, 0.3);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        particles.p()[i] = p;
+        particles.U()[i] = U;
+    }
+    return particles;
+}
+
+} // namespace
+
+TEST_CASE("Numbers are written as OpenFOAM's streams write them", "[post][format]")
+{
+    CHECK(formatValue(0.1, 6) == "0.1");
+    CHECK(formatValue(2943.0000001, 6) == "2943");
+    CHECK(formatValue(1e-05, 6) == "1e-05");
+    CHECK(formatValue(123456789.0, 6) == "1.23457e+08");
+    CHECK(formatValue(Vector(0.3, -0.0125, 0), 6) == "(0.3 -0.0125 0)");
+    CHECK(formatValue(std::numeric_limits<scalar>::quiet_NaN(), 6) == "nan");
+}
+
+TEST_CASE("Probe files follow OpenFOAM's probes layout line by line", "[post][format]")
+{
+    const auto root = test::freshFolder("probesLayout");
+    Probes probes("probes1",
+                  probesDict("type probes; fields (p U); probeLocations ((0.2 0.1 0) (0.2 0.5 0));"),
+                  contextFor(root, "0"));
+    probes.write(0.001, uniformTank(1500, Vector(0.5, -0.25, 0)));
+    probes.write(0.002, uniformTank(2943.25, Vector(1, 2, 0)));
+
+    // OpenFOAM (src/sampling/probes): `# Probe i (x y z)` lines, then `# Time` and the probe
+    // indices, every column left-aligned in writePrecision + 7 = 13 characters after one
+    // space, vectors in parentheses. The second probe is in the air: nan.
+    const auto p = test::readLines(root / "postProcessing/probes1/0/p");
+    REQUIRE(p.size() == 6);
+    CHECK(p[0] == "# Probe 0 (0.2 0.1 0)");
+    CHECK(p[1] == "# Probe 1 (0.2 0.5 0)");
+    CHECK(p[2] == "# Method weightedAverage, radius 0.021 m: nan where fewer than 3 fluid particles lie within the radius");
+    CHECK(p[3] == "# Time        0             1            ");
+    CHECK(p[4] == "0.001         1500          nan          ");
+    CHECK(p[5] == "0.002         2943.25       nan          ");
+
+    const auto U = test::readLines(root / "postProcessing/probes1/0/U");
+    REQUIRE(U.size() == 6);
+    CHECK(U[0] == p[0]);
+    CHECK(U[3] == p[3]);
+    CHECK(U[4] == "0.001         (0.5 -0.25 0) (nan nan nan)");
+    CHECK(U[5] == "0.002         (1 2 0)       (nan nan nan)");
+}
+
+TEST_CASE("The column width follows writePrecision, as OpenFOAM's", "[post][format]")
+{
+    const auto root = test::freshFolder("probesPrecision");
+    SampleFile file(root / "series", {"note"}, {"front", "height"}, 8);
+    file.writeRow(0.025, std::vector<scalar>{0.612345678, 0.3});
+    const auto lines = test::readLines(root / "series");
+    REQUIRE(lines.size() == 3);
+    CHECK(lines[0] == "# note");
+    CHECK(lines[1] == "# Time          front           height         ");
+    CHECK(lines[2] == "0.025           0.61234568      0.3            ");
+}
+
+TEST_CASE("A restart writes into the folder of its own start time", "[post][probes]")
+{
+    const auto root = test::freshFolder("probesRestart");
+    const auto dict = probesDict("type probes; fields (p); probeLocations ((0.2 0.1 0));");
+    {
+        Probes first("probes", dict, contextFor(root, "0"));
+        first.write(0.1, uniformTank(100, Vector::Zero()));
+    }
+    {
+        Probes restarted("probes", dict, contextFor(root, "0.1"));
+        restarted.write(0.2, uniformTank(200, Vector::Zero()));
+    }
+    const auto before = test::readLines(root / "postProcessing/probes/0/p");
+    const auto after = test::readLines(root / "postProcessing/probes/0.1/p");
+    REQUIRE(before.size() == 4);
+    REQUIRE(after.size() == 4);
+    CHECK(before[3] == "0.1           100          ");
+    CHECK(after[3] == "0.2           200          ");
+}
+
+TEST_CASE("Bad probes dictionaries are reported with the keyword and what was expected", "[post][probes]")
+{
+    const auto root = test::freshFolder("probesErrors");
+    const auto context = contextFor(root, "0");
+    const auto tank = uniformTank(1, Vector::Zero());
+
+    SECTION("unknown field")
+    {
+        Probes probes("probes", probesDict("type probes; fields (p T); probeLocations ((0.2 0.1 0));"), context);
+        CHECK_THROWS_WITH(probes.write(0, tank), Catch::Contains("unknown field 'T'") &&
+                                                     Catch::Contains("fields") && Catch::Contains("U p type"));
+    }
+    SECTION("label fields are not sampled")
+    {
+        Probes probes("probes", probesDict("type probes; fields (type); probeLocations ((0.2 0.1 0));"), context);
+        CHECK_THROWS_WITH(probes.write(0, tank), Catch::Contains("field 'type' is a label field"));
+    }
+    SECTION("unknown method")
+    {
+        CHECK_THROWS_WITH(
+            Probes("probes", probesDict("type probes; fields (p); method nearest; probeLocations ((0.2 0.1 0));"),
+                   context),
+            Catch::Contains("method") && Catch::Contains("nearest"));
+    }
+    SECTION("probe outside the domain")
+    {
+        CHECK_THROWS_WITH(
+            Probes("probes", probesDict("type probes; fields (p); probeLocations ((0.2 0.1 0) (5 0.1 0));"), context),
+            Catch::Contains("probe 1 (5 0.1 0) is outside the domain (-0.03 -0.03 0) - (0.43 0.6 0)"));
+    }
+    SECTION("misspelt keyword")
+    {
+        CHECK_THROWS_WITH(
+            Probes("probes", probesDict("type probes; fields (p); probeLocation ((0.2 0.1 0));"), context),
+            Catch::Contains("probeLocation") && Catch::Contains("probeLocations"));
+    }
+    SECTION("non-positive radius")
+    {
+        CHECK_THROWS_WITH(
+            Probes("probes", probesDict("type probes; fields (p); radius 0; probeLocations ((0.2 0.1 0));"), context),
+            Catch::Contains("radius") && Catch::Contains("expected a positive radius"));
+    }
+}
