@@ -1,5 +1,6 @@
 #include "vtk/CaseToVtk.hpp"
 
+#include "core/Application.hpp"
 #include "core/Error.hpp"
 #include "core/TimeFolder.hpp"
 
@@ -66,6 +67,31 @@ ConvertedTime CaseToVtk::convert(const TimeDirectory& time)
     writeVtu(*grid, file, options_.format);
     index_.insert(file.filename().string(), time.value);
     return {file, static_cast<std::size_t>(grid->GetNumberOfPoints())};
+}
+
+void CaseToVtk::convert(const std::vector<TimeDirectory>& times)
+{
+    checkDistinctFiles(times);
+    std::size_t converted = 0;
+    try {
+        for (const auto& time : times) {
+            logInfo("Time: " + time.name);
+            const auto written = convert(time);
+            ++converted;
+            logInfo("    particles: " + std::to_string(written.particles) + " -> " +
+                    written.file.lexically_relative(case_.root()).generic_string());
+        }
+    } catch (...) {
+        if (converted > 0) {
+            writeIndexes();
+        }
+        throw;
+    }
+    writeIndexes();
+    const std::size_t listed = index_.entries().size();
+    logInfo("Series: " + index_.seriesFile().lexically_relative(case_.root()).generic_string() +
+            ", " + index_.pvdFile().lexically_relative(case_.root()).generic_string() + " (" +
+            std::to_string(listed) + (listed == 1 ? " time)" : " times)"));
 }
 
 void CaseToVtk::writeIndexes()

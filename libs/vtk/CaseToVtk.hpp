@@ -17,10 +17,7 @@
 //
 // Usage
 //     mps::CaseToVtk converter(simulationCase, {.grid = {.fields = {"p", "U"}}});
-//     for (const auto& time : selectedTimes) {
-//         const auto converted = converter.convert(time);
-//     }
-//     converter.writeIndexes();
+//     converter.convert(mps::selectTimes(simulationCase.times(), args.times()));
 
 #include "core/Case.hpp"
 #include "vtk/ParticleGrid.hpp"
@@ -52,14 +49,16 @@ public:
     std::filesystem::path folder() const { return case_.root() / "VTK"; }
     std::filesystem::path fileFor(const TimeDirectory& time) const;
 
-    // Two folders of `times` that would convert to the same file (an index from uniform/time
-    // equal to another folder's list position) are an Error naming both, raised before
-    // anything is written.
-    void checkDistinctFiles(const std::vector<TimeDirectory>& times) const;
-
     // Reads the time folder and writes its .vtu; errors name the folder or file and leave
     // no VTK file behind.
     ConvertedTime convert(const TimeDirectory& time);
+
+    // Converts `times` in order, logging each as foamToVTK does ("Time: 0.1", then
+    // "    particles: 8712 -> VTK/damBreak_100.vtu"), and writes the indexes, also when a
+    // time fails (the files already written are complete and stay listed). Two folders
+    // that would convert to the same file (a uniform/time index equal to another folder's
+    // list position) are an Error naming both, before anything is written.
+    void convert(const std::vector<TimeDirectory>& times);
 
     // Writes VTK/<case>.vtu.series and VTK/<case>.pvd.
     void writeIndexes();
@@ -67,6 +66,7 @@ public:
 
 private:
     label timeIndex(const TimeDirectory& time) const;
+    void checkDistinctFiles(const std::vector<TimeDirectory>& times) const;
 
     const Case& case_;
     CaseToVtkOptions options_;

@@ -40,11 +40,6 @@ std::vector<std::string> parseFieldList(const std::string& text)
     }
 }
 
-std::string relativeToCase(const std::filesystem::path& file, const mps::Case& simulationCase)
-{
-    return file.lexically_relative(simulationCase.root()).generic_string();
-}
-
 } // namespace
 
 int main(int argc, char* argv[])
@@ -74,38 +69,14 @@ int main(int argc, char* argv[])
 
         const auto available = simulationCase.times();
         if (available.empty()) {
-            throw mps::Error("no time folders in case " + simulationCase.root().string(),
-                             {simulationCase.root().string(), 0});
+            throw mps::Error("no time folders in case " + simulationCase.root().string());
         }
         const auto selected = mps::selectTimes(available, args.times());
         if (selected.empty()) {
             throw mps::Error("no time folder of case " + simulationCase.root().string() +
-                                 " matches the time selection",
-                             {simulationCase.root().string(), 0});
+                             " matches the time selection");
         }
 
-        mps::CaseToVtk converter(simulationCase, options);
-        converter.checkDistinctFiles(selected);
-        std::size_t convertedTimes = 0;
-        try {
-            for (const auto& time : selected) {
-                mps::logInfo("Time: " + time.name);
-                const auto converted = converter.convert(time);
-                ++convertedTimes;
-                mps::logInfo("    particles: " + std::to_string(converted.particles) + " -> " +
-                             relativeToCase(converted.file, simulationCase));
-            }
-        } catch (...) {
-            // What was converted before the failure is complete: keep it listed.
-            if (convertedTimes > 0) {
-                converter.writeIndexes();
-            }
-            throw;
-        }
-        converter.writeIndexes();
-        const std::size_t listed = converter.index().entries().size();
-        mps::logInfo("Series: " + relativeToCase(converter.index().seriesFile(), simulationCase) +
-                     ", " + relativeToCase(converter.index().pvdFile(), simulationCase) + " (" +
-                     std::to_string(listed) + (listed == 1 ? " time)" : " times)"));
+        mps::CaseToVtk(simulationCase, options).convert(selected);
     });
 }
