@@ -171,7 +171,7 @@ void writeEntries(std::string& out, const Dictionary& dict, const std::string& i
 std::string boxLine(const std::string& text)
 {
     std::string line = "|  " + text;
-    line.resize(79, ' ');
+    line.resize(78, ' ');
     return line + "|\n";
 }
 
