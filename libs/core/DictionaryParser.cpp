@@ -186,7 +186,7 @@ private:
         }
         if (isPunctuation(tokens[pos], "{")) {
             const Token& opening = tokens[pos++];
-            if (scopes_.size() >= maxNesting) {
+            if (scopes_.size() > maxNesting) {
                 throw Error("sub-dictionaries nested deeper than " + std::to_string(maxNesting) + " levels",
                             opening.where);
             }

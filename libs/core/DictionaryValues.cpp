@@ -181,7 +181,9 @@ template <class T> struct ValueTraits<std::vector<T>> {
         }
         const Token* opening = in.next();
         if (!isPunctuation(opening, "(")) {
-            throw ValueError{"expected " + name() + " '( ... )', found " + describe(opening), opening};
+            // `7;` given for a list: the 7 is what was found, not "no value".
+            const Token* found = opening ? opening : count;
+            throw ValueError{"expected " + name() + " '( ... )', found " + describe(found), found};
         }
         std::vector<T> values;
         while (!isPunctuation(in.peek(), ")")) {

@@ -83,7 +83,7 @@ TEST_CASE("Structural errors are reported where they are", "[dictionary][errors]
         for (int i = 0; i < 1000; ++i) {
             text += "a {\n";
         }
-        CHECK(parseError(text) == "system/testDict:200: sub-dictionaries nested deeper than 200 levels");
+        CHECK(parseError(text) == "system/testDict:201: sub-dictionaries nested deeper than 200 levels");
         CHECK(parseError("a " + std::string(1000, '(') + ";")
               == "system/testDict:1: lists nested deeper than 200 levels in the value of keyword 'a'");
     }
@@ -284,7 +284,7 @@ functions
                  "element 2 of the list: expected a scalar, found word 'x'");
         CHECK(errorMessage([&] { dict.get<std::vector<label>>("notList"); })
               == "system/controlDict:16: keyword 'notList' in dictionary 'controlDict': "
-                 "expected a list of labels '( ... )', found no value");
+                 "expected a list of labels '( ... )', found number '7'");
         CHECK(errorMessage([&] { dict.get<std::vector<Vector>>("vectors"); })
               == "system/controlDict:17: keyword 'vectors' in dictionary 'controlDict': "
                  "element 2 of the list: expected a vector (x y z) of 3 components, found 2");
