@@ -1,0 +1,27 @@
+// Description
+//     mpsSolve: incompressible free-surface flow by the Moving Particle Semi-implicit
+//     method with the modifications of Sun, Djidjeli, Xing, Cheng & Javed (Neumann wall
+//     condition, error-compensating source, particle shifting, collision handling,
+//     covered-circle free surface). Reads system/controlDict, system/mpsSchemes,
+//     system/mpsSolution, constant/lattice, constant/g, constant/physicalProperties,
+//     constant/mpsModels and the start time folder; writes time folders. See docs/solver.md.
+//
+// Usage
+//     mpsSolve -case DIR
+
+#include "core/Application.hpp"
+#include "mps/FunctionObject.hpp"
+#include "mps/MpsSolver.hpp"
+
+#include <iostream>
+
+int main(int argc, char* argv[])
+{
+    mps::Application app("mpsSolve", "Solves incompressible free-surface flow with the MPS method");
+    return app.run(argc, argv, [](const mps::Arguments& args) {
+        mps::FunctionObjectRegistry functionObjects;
+        mps::addSolverFunctionObjects(functionObjects);
+        mps::MpsSolver solver(args.simulationCase(), functionObjects, std::cout);
+        solver.run();
+    });
+}

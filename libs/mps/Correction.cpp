@@ -1,0 +1,24 @@
+#include "mps/Correction.hpp"
+
+namespace mps {
+
+void correct(ParticleFields& particles, const NeighbourList& neighbours,
+             const KernelConstants& kernel, GradientScheme scheme, scalar rho, scalar deltaT,
+             std::span<const Vector> startPositions, Mask neighbourMask, Mask fluidMask,
+             std::span<Vector> pressureGradient)
+{
+    auto& x = particles.position();
+    auto& u = particles.U();
+    gradient(neighbours, kernel, scheme, std::span<const Vector>(x),
+             std::span<const scalar>(particles.p()), neighbourMask, fluidMask, pressureGradient);
+    const auto count = static_cast<std::ptrdiff_t>(x.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        if (fluidMask[i]) {
+            u[i] -= (deltaT / rho) * pressureGradient[i];
+            x[i] = startPositions[i] + deltaT * u[i];
+        }
+    }
+}
+
+} // namespace mps

@@ -1,0 +1,36 @@
+#pragma once
+// Description
+//     Free-surface detection on the predicted positions (stage "free surface"), by
+//     number density (n*_i < beta n0) or by the covered-circle test of the paper, a
+//     simplified Koh, Gao & Luo (2012): a circle of radius R around particle i is sampled
+//     at `points` equally spaced points; the particle is interior when every point lies
+//     within the cover radius rc of some neighbour, otherwise it is on the free surface.
+//     A neighbour at distance d and direction phi covers the arc |theta - phi| <= alpha with
+//     cos(alpha) = (R^2 + d^2 - rc^2) / (2 R d) (law of cosines), so each neighbour marks a
+//     range of points instead of being tested against all of them; the result is that of
+//     the point-by-point test. The circle is a 2D construction: 3D cases must use
+//     numberDensity.
+//
+// Usage (system/mpsSchemes)
+//     freeSurface        coveredCircle;    // numberDensity | coveredCircle
+//     freeSurfaceCoeffs  { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
+
+#include "mps/KernelConstants.hpp"
+#include "mps/MpsSchemes.hpp"
+#include "mps/NeighbourList.hpp"
+#include "mps/Operators.hpp"
+
+#include <cstdint>
+#include <span>
+
+namespace mps {
+
+// Sets flags[i] = 1 for each candidate particle found on the free surface, 0 otherwise.
+// `n` is the number density (numberDensity test); `coverMask` the particles that may cover
+// a circle (coveredCircle test). Returns the number of free-surface particles.
+std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
+                              const NeighbourList& list, std::span<const Vector> positions,
+                              std::span<const scalar> n, Mask candidates, Mask coverMask,
+                              std::span<std::uint8_t> flags);
+
+} // namespace mps

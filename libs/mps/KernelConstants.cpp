@@ -1,0 +1,30 @@
+#include "mps/KernelConstants.hpp"
+
+#include "mps/Kernel.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+scalar KernelConstants::maxRadius() const
+{
+    return std::max({reNumberDensity, reGradient, reLaplacian});
+}
+
+KernelConstants KernelConstants::make(int dimension, scalar l0, const SupportRadii& radiiInL0)
+{
+    KernelConstants k;
+    k.dimension = dimension;
+    k.l0 = l0;
+    k.reNumberDensity = radiiInL0.numberDensity * l0;
+    k.reGradient = radiiInL0.gradient * l0;
+    k.reLaplacian = radiiInL0.laplacian * l0;
+    k.n0 = latticeConstants(dimension, l0, k.reNumberDensity).n0;
+    k.n0Gradient = latticeConstants(dimension, l0, k.reGradient).n0;
+    const LatticeConstants laplacian = latticeConstants(dimension, l0, k.reLaplacian);
+    k.n0Laplacian = laplacian.n0;
+    k.lambdaLaplacian = laplacian.lambda;
+    return k;
+}
+
+} // namespace mps

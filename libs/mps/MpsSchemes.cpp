@@ -1,0 +1,136 @@
+#include "mps/MpsSchemes.hpp"
+
+#include "mps/NeighbourSearch.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+namespace {
+
+scalar positive(const Dictionary& dict, std::string_view keyword, scalar defaultValue)
+{
+    const scalar value = dict.getOrDefault<scalar>(keyword, defaultValue);
+    if (!(value > 0)) {
+        throw dict.error(keyword, "'" + std::string(keyword) + "' must be positive, not " +
+                                      std::to_string(value));
+    }
+    return value;
+}
+
+scalar supportRadius(const Dictionary& dict, std::string_view keyword, scalar defaultValue)
+{
+    const scalar value = dict.getOrDefault<scalar>(keyword, defaultValue);
+    if (!(value > 1)) {
+        throw dict.error(keyword, "support radius '" + std::string(keyword) +
+                                      "' must be greater than 1 (it is in units of l0, and "
+                                      "nearest neighbours at 1 l0 must interact), not " +
+                                      std::to_string(value));
+    }
+    return value;
+}
+
+} // namespace
+
+bool Box::contains(const Vector& x, int dimension) const
+{
+    for (int k = 0; k < dimension; ++k) {
+        if (!(x[k] >= min[k] && x[k] <= max[k])) {
+            return false;
+        }
+    }
+    return true;
+}
+
+MpsSchemes MpsSchemes::read(const Dictionary& dict)
+{
+    dict.checkKeywords({"supportRadii", "gradient", "freeSurface", "freeSurfaceCoeffs",
+                        "wallBoundary", "densityErrorCompensation", "clampNegativePressure",
+                        "neighbourSearch",
+                        "neighbourSearchCoeffs", "reorderInterval", "domain"});
+    MpsSchemes s;
+    if (const Dictionary* radii = dict.findDict("supportRadii")) {
+        radii->checkKeywords({"numberDensity", "gradient", "laplacian"});
+        s.radii.numberDensity = supportRadius(*radii, "numberDensity", s.radii.numberDensity);
+        s.radii.gradient = supportRadius(*radii, "gradient", s.radii.gradient);
+        s.radii.laplacian = supportRadius(*radii, "laplacian", s.radii.laplacian);
+    }
+    s.gradient = dict.getWord("gradient", {"standard", "minimumPressure"}, "minimumPressure") ==
+                         "standard"
+                     ? GradientScheme::standard
+                     : GradientScheme::minimumPressure;
+    s.freeSurface.scheme =
+        dict.getWord("freeSurface", {"numberDensity", "coveredCircle"}, "coveredCircle") ==
+                "numberDensity"
+            ? FreeSurfaceScheme::numberDensity
+            : FreeSurfaceScheme::coveredCircle;
+    if (const Dictionary* coeffs = dict.findDict("freeSurfaceCoeffs")) {
+        coeffs->checkKeywords({"beta", "circleRadius", "coverRadius", "points"});
+        s.freeSurface.beta = positive(*coeffs, "beta", s.freeSurface.beta);
+        if (s.freeSurface.beta >= 1) {
+            throw coeffs->error("beta", "beta must be below 1 (a fraction of n0), not " +
+                                            std::to_string(s.freeSurface.beta));
+        }
+        s.freeSurface.circleRadius = positive(*coeffs, "circleRadius", s.freeSurface.circleRadius);
+        s.freeSurface.coverRadius = positive(*coeffs, "coverRadius", s.freeSurface.coverRadius);
+        s.freeSurface.points = coeffs->getOrDefault<int>("points", s.freeSurface.points);
+        if (s.freeSurface.points < 8) {
+            throw coeffs->error("points", "the covered circle needs at least 8 points, not " +
+                                              std::to_string(s.freeSurface.points));
+        }
+    }
+    s.wallBoundary = dict.getWord("wallBoundary", {"neumann", "dummyParticles"}, "neumann") ==
+                             "dummyParticles"
+                         ? WallBoundary::dummyParticles
+                         : WallBoundary::neumann;
+    s.densityErrorCompensation = dict.getOrDefault<bool>("densityErrorCompensation", true);
+    s.clampNegativePressure = dict.getOrDefault<bool>("clampNegativePressure", true);
+
+    s.neighbourSearch = dict.getOrDefault<std::string>("neighbourSearch", s.neighbourSearch);
+    const auto searches = NeighbourSearch::names();
+    if (std::find(searches.begin(), searches.end(), s.neighbourSearch) == searches.end()) {
+        std::string valid;
+        for (const auto& n : searches) {
+            valid += " " + n;
+        }
+        throw dict.error("neighbourSearch", "unknown neighbourSearch '" + s.neighbourSearch +
+                                                "'; valid names:" + valid);
+    }
+    if (const Dictionary* coeffs = dict.findDict("neighbourSearchCoeffs")) {
+        coeffs->checkKeywords({"skin"});
+        s.skin = coeffs->getOrDefault<scalar>("skin", s.skin);
+        if (s.skin < 0) {
+            throw coeffs->error("skin", "skin must not be negative");
+        }
+    }
+    s.reorderInterval = dict.getOrDefault<label>("reorderInterval", s.reorderInterval);
+    if (s.reorderInterval < 0) {
+        throw dict.error("reorderInterval", "reorderInterval must be 0 (never) or positive");
+    }
+    if (const Dictionary* domain = dict.findDict("domain")) {
+        domain->checkKeywords({"min", "max"});
+        Box box{domain->get<Vector>("min"), domain->get<Vector>("max")};
+        if (!(box.min.array() <= box.max.array()).all()) {
+            throw domain->error("max", "domain max must not be below min in any component");
+        }
+        s.domain = box;
+    }
+    return s;
+}
+
+const char* name(GradientScheme scheme)
+{
+    return scheme == GradientScheme::standard ? "standard" : "minimumPressure";
+}
+
+const char* name(FreeSurfaceScheme scheme)
+{
+    return scheme == FreeSurfaceScheme::numberDensity ? "numberDensity" : "coveredCircle";
+}
+
+const char* name(WallBoundary wall)
+{
+    return wall == WallBoundary::neumann ? "neumann" : "dummyParticles";
+}
+
+} // namespace mps

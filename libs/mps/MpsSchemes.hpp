@@ -1,0 +1,95 @@
+#pragma once
+// Description
+//     The numerical choices of a run, read from system/mpsSchemes. Every entry is
+//     optional; the defaults are the paper's set-up.
+//
+//     gradient: `minimumPressure` (default) replaces p_i by the minimum pressure of the
+//     neighbourhood (Koshizuka & Oka 1996), so every pair pushes particles apart and the
+//     tensile instability of the `standard` form (p_j - p_i) cannot clump particles in
+//     violent flows; `standard` is the plain operator, exact for linear fields.
+//
+//     freeSurface: `numberDensity` flags n*_i < beta n0; `coveredCircle` (default, the
+//     paper's simplified Koh, Gao & Luo 2012 test) puts a circle of radius circleRadius
+//     around the particle, discretised by `points` points, and flags the particle when a
+//     point lies farther than coverRadius from every neighbour. circleRadius = 1 l0 and
+//     coverRadius = 0.75 l0: on a perfect lattice the worst interior point is 0.518 l0 from
+//     a neighbour (margin for disorder), and the point above a top-row particle is at
+//     least 1 l0 from any particle of its own row (clearly uncovered).
+//
+//     wallBoundary: `neumann` (default, the paper's) gives the single wall layer the
+//     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
+//     dummies take no part. `dummyParticles` is the standard treatment: wall particles
+//     solve the pressure equation, dummy layers only count in number density.
+//
+//     clampNegativePressure: `yes` (default) sets negative pressures from the solve to zero,
+//     as Koshizuka & Oka's MPS does. The source rho (n0 - n*)/(n0 dt^2) turns the small
+//     number-density deficit of particles just below the free surface (and, with Neumann
+//     walls, beside walls) into large negative pressures; with the minimum-pressure
+//     gradient every pair repels, so a surface particle next to such a sink is thrown
+//     outwards and the surface blows up within a few hundred steps. The liquid carries no
+//     tension, so zero is the physical floor.
+//
+//     domain: particles leaving it are removed and counted. Default: the lattice bounds
+//     enlarged on every side by 10% of their largest extent plus 4 l0 (room for splashes
+//     above an open tank, while a particle escaping through a wall is caught).
+//
+// Usage
+//     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 4.0; } // in l0
+//     gradient                  minimumPressure;   // standard | minimumPressure
+//     freeSurface               coveredCircle;     // numberDensity | coveredCircle
+//     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
+//     wallBoundary              neumann;           // neumann | dummyParticles
+//     densityErrorCompensation  yes;
+//     clampNegativePressure     yes;
+//     neighbourSearch           smallCellVerlet;
+//     neighbourSearchCoeffs     { skin 0.5; }      // in l0
+//     reorderInterval           100;               // steps between cell reorderings, 0: never
+//     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); }   // optional
+
+#include "core/Dictionary.hpp"
+#include "core/Types.hpp"
+#include "mps/KernelConstants.hpp"
+
+#include <optional>
+#include <string>
+
+namespace mps {
+
+enum class GradientScheme { standard, minimumPressure };
+enum class FreeSurfaceScheme { numberDensity, coveredCircle };
+enum class WallBoundary { neumann, dummyParticles };
+
+struct FreeSurfaceSettings {
+    FreeSurfaceScheme scheme = FreeSurfaceScheme::coveredCircle;
+    scalar beta = 0.97;
+    scalar circleRadius = 1.0;  // in l0
+    scalar coverRadius = 0.75;  // in l0
+    int points = 360;
+};
+
+struct Box {
+    Vector min = Vector::Zero();
+    Vector max = Vector::Zero();
+    bool contains(const Vector& x, int dimension) const;
+};
+
+struct MpsSchemes {
+    SupportRadii radii;
+    GradientScheme gradient = GradientScheme::minimumPressure;
+    FreeSurfaceSettings freeSurface;
+    WallBoundary wallBoundary = WallBoundary::neumann;
+    bool densityErrorCompensation = true;
+    bool clampNegativePressure = true;
+    std::string neighbourSearch = "smallCellVerlet";
+    scalar skin = 0.5;  // in l0
+    label reorderInterval = 100;
+    std::optional<Box> domain;
+
+    static MpsSchemes read(const Dictionary& dict);
+};
+
+const char* name(GradientScheme scheme);
+const char* name(FreeSurfaceScheme scheme);
+const char* name(WallBoundary wall);
+
+} // namespace mps

@@ -1,0 +1,596 @@
+#include "mps/MpsSolver.hpp"
+
+#include "core/Application.hpp"
+#include "core/TimeFolder.hpp"
+#include "core/TimeName.hpp"
+#include "mps/Correction.hpp"
+#include "mps/DensityErrorCompensation.hpp"
+#include "mps/FreeSurface.hpp"
+#include "mps/Operators.hpp"
+#include "mps/Prediction.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace mps {
+
+namespace {
+
+constexpr auto fluid = static_cast<label>(ParticleType::fluid);
+constexpr auto wall = static_cast<label>(ParticleType::wall);
+constexpr auto dummy = static_cast<label>(ParticleType::dummy);
+const std::string previousDensityField = "nPrevious";
+const std::string freeSurfaceField = "freeSurface";
+
+std::string vectorText(const Vector& v)
+{
+    std::ostringstream s;
+    s << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
+    return s.str();
+}
+
+std::string seconds(scalar s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g s", s);
+    return text;
+}
+
+// The list without the removed particles, indices renumbered.
+NeighbourList compacted(const NeighbourList& list, const std::vector<bool>& remove)
+{
+    std::vector<std::int64_t> newIndex(remove.size(), -1);
+    std::uint32_t next = 0;
+    for (std::size_t i = 0; i < remove.size(); ++i) {
+        if (!remove[i]) {
+            newIndex[i] = next++;
+        }
+    }
+    NeighbourList result;
+    result.offsets.push_back(0);
+    for (std::size_t i = 0; i < remove.size(); ++i) {
+        if (remove[i]) {
+            continue;
+        }
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            if (newIndex[list.indices[k]] >= 0) {
+                result.indices.push_back(static_cast<std::uint32_t>(newIndex[list.indices[k]]));
+                result.distances.push_back(list.distances[k]);
+            }
+        }
+        result.offsets.push_back(result.indices.size());
+    }
+    return result;
+}
+
+template <class T> void eraseRemoved(std::vector<T>& values, const std::vector<bool>& remove)
+{
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < remove.size(); ++i) {
+        if (!remove[i]) {
+            values[next++] = values[i];
+        }
+    }
+    values.resize(next);
+}
+
+} // namespace
+
+MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& functionObjects,
+                     std::ostream& log)
+    : case_(std::move(simulationCase)), log_(log)
+{
+    control_ = ControlDict::read(case_);
+    lattice_ = Lattice::read(case_);
+    schemes_ = MpsSchemes::read(case_.readSystem("mpsSchemes"));
+    kernel_ = KernelConstants::make(lattice_.dimension, lattice_.l0, schemes_.radii);
+
+    const Dictionary properties = case_.readConstant("physicalProperties");
+    rho_ = properties.get<scalar>("rho");
+    if (!(rho_ > 0)) {
+        throw properties.error("rho", "density rho must be positive");
+    }
+    pressureSettings_ = PressureSolverSettings::read(case_.readSystem("mpsSolution"));
+    pressureSolver_ = PressureSolver::New(pressureSettings_);
+    if (pressureSolver_->needsSymmetricMatrix() && schemes_.wallBoundary == WallBoundary::neumann) {
+        throw Error("pressure solver " + pressureSettings_.solver +
+                        " needs a symmetric matrix, but the Neumann wall rows make it "
+                        "non-symmetric; use BiCGSTAB, UMFPACK or KLU, or 'wallBoundary "
+                        "dummyParticles;' in system/mpsSchemes",
+                    {(case_.system() / "mpsSolution").string(), 0});
+    }
+    models_ = std::make_unique<ModelTable>(case_, kernel_);
+    domain_ = schemes_.domain ? *schemes_.domain : lattice_.defaultDomain();
+
+    readStartTime();
+
+    NeighbourSearchSettings searchSettings;
+    searchSettings.dimension = lattice_.dimension;
+    searchSettings.l0 = lattice_.l0;
+    searchSettings.radius = kernel_.maxRadius();
+    searchSettings.skin = schemes_.skin * lattice_.l0;
+    search_ = NeighbourSearch::New(schemes_.neighbourSearch, searchSettings);
+
+    functionObjects_ = functionObjects.create(control_.functions, case_, startTimeName_);
+    logSetup();
+}
+
+MpsSolver::~MpsSolver() = default;
+
+void MpsSolver::readStartTime()
+{
+    const auto times = case_.times();
+    if (times.empty()) {
+        throw Error("no time folder in case " + case_.root().string() +
+                    " (expected 0/ with the fields position, U, p and type)");
+    }
+    TimeDirectory start = times.back();
+    if (control_.startFrom == ControlDict::StartFrom::firstTime) {
+        start = times.front();
+    } else if (control_.startFrom == ControlDict::StartFrom::startTime) {
+        const auto found = std::find_if(times.begin(), times.end(), [&](const TimeDirectory& t) {
+            return std::abs(t.value - control_.startTime) <= 1e-12 * std::max(1.0, std::abs(t.value));
+        });
+        if (found == times.end()) {
+            std::string available;
+            for (const auto& t : times) {
+                available += " " + t.name;
+            }
+            throw Error("startFrom startTime: no time folder for startTime " +
+                            std::to_string(control_.startTime) + "; available:" + available,
+                        {(case_.system() / "controlDict").string(), 0});
+        }
+        start = *found;
+    }
+    startTimeName_ = start.name;
+    time_ = start.value;
+    particles_ = readTimeFolder(case_, start.name);
+
+    const auto& types = particles_.type();
+    const std::string folder = (case_.timePath(start.name) / "type").string();
+    for (std::size_t i = 0; i < types.size(); ++i) {
+        if (types[i] != fluid && types[i] != wall && types[i] != dummy) {
+            throw Error("particle " + std::to_string(i) + " has type " + std::to_string(types[i]) +
+                            "; expected 0 (fluid), 1 (wall) or 2 (dummy)",
+                        {folder, 0});
+        }
+    }
+    if (std::none_of(types.begin(), types.end(), [](label t) { return t == fluid; })) {
+        throw Error("no fluid particle (type 0) in time folder " + start.name, {folder, 0});
+    }
+
+    const Dictionary uniform = readUniformTime(case_, start.name);
+    step_ = uniform.getOrDefault<label>("index", 0);
+    deltaT_ = uniform.getOrDefault<scalar>("deltaT", 0);
+    wallAcceleration_ = uniform.getOrDefault<Vector>("wallAcceleration", Vector::Zero());
+    removed_ = uniform.getOrDefault<label>("removedParticles", 0);
+
+    particles_.add<label>(freeSurfaceField, 0);
+    if (schemes_.densityErrorCompensation) {
+        havePrevious_ = particles_.has(previousDensityField);
+        particles_.add<scalar>(previousDensityField, 0);
+    } else if (particles_.has(previousDensityField)) {
+        particles_.erase(previousDensityField);
+    }
+}
+
+void MpsSolver::logSetup()
+{
+    std::size_t counts[3] = {0, 0, 0};
+    for (const label t : particles_.type()) {
+        ++counts[t];
+    }
+    std::ostringstream s;
+    s << "Starting from time " << startTimeName_ << " (step " << step_ << "): " << counts[0]
+      << " fluid, " << counts[1] << " wall, " << counts[2] << " dummy particles\n";
+    s << "Lattice: dimension " << kernel_.dimension << ", l0 " << kernel_.l0 << "\n";
+    s << "Support radii (l0): numberDensity " << schemes_.radii.numberDensity << " (n0 "
+      << kernel_.n0 << "), gradient " << schemes_.radii.gradient << ", laplacian "
+      << schemes_.radii.laplacian << " (n0 " << kernel_.n0Laplacian << ", lambda/l0^2 "
+      << kernel_.lambdaLaplacian / (kernel_.l0 * kernel_.l0) << ")\n";
+    s << "Schemes: gradient " << name(schemes_.gradient) << ", freeSurface "
+      << name(schemes_.freeSurface.scheme) << ", wallBoundary " << name(schemes_.wallBoundary)
+      << ", densityErrorCompensation " << (schemes_.densityErrorCompensation ? "yes" : "no")
+      << ", clampNegativePressure " << (schemes_.clampNegativePressure ? "yes" : "no")
+      << ", neighbourSearch " << schemes_.neighbourSearch << "\n";
+    s << "Pressure solver: " << pressureSolver_->description() << ", tolerance "
+      << pressureSettings_.tolerance << ", maxIter " << pressureSettings_.maxIter << "\n";
+    s << "Domain: " << vectorText(domain_.min) << " to " << vectorText(domain_.max) << "\n";
+    s << "Active models:";
+    if (models_->models().empty()) {
+        s << " none";
+    }
+    for (const auto& model : models_->models()) {
+        s << " " << model->name() << " (";
+        const auto stages = model->stages();
+        for (std::size_t k = 0; k < stages.size(); ++k) {
+            s << (k ? ", " : "") << name(stages[k]);
+        }
+        s << ")";
+    }
+    s << "\nInactive models (not constructed):";
+    for (const auto& modelName : ModelTable::names()) {
+        if (!models_->has(modelName)) {
+            s << " " << modelName;
+        }
+    }
+    s << "\nFunction objects:";
+    for (const auto& object : functionObjects_) {
+        s << " " << object->name();
+    }
+    if (functionObjects_.empty()) {
+        s << " none";
+    }
+    log_ << s.str() << "\n" << std::endl;
+}
+
+scalar MpsSolver::maxFluidSpeed() const
+{
+    const auto& u = particles_.U();
+    const auto& types = particles_.type();
+    scalar maxSpeed2 = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        if (types[i] == fluid) {
+            maxSpeed2 = std::max(maxSpeed2, u[i].squaredNorm());
+        }
+    }
+    return std::sqrt(maxSpeed2);
+}
+
+scalar MpsSolver::chooseDeltaT() const
+{
+    scalar dt = control_.deltaT;
+    if (control_.adjustTimeStep) {
+        const scalar speed = maxFluidSpeed();
+        dt = control_.maxDeltaT;
+        if (speed > 0) {
+            dt = std::min(dt, control_.maxCo * kernel_.l0 / speed);
+        }
+    }
+    // Meet the next write time (adjustableRunTime) and the end time exactly, in equal steps.
+    scalar target = control_.endTime;
+    if (control_.writeControl == ControlDict::WriteControl::adjustableRunTime) {
+        const scalar interval = control_.writeInterval;
+        const scalar nextWrite = interval * (std::floor(time_ / interval + 1e-6) + 1);
+        target = std::min(target, nextWrite);
+    }
+    const scalar remaining = target - time_;
+    if (remaining > 0) {
+        const scalar steps = std::ceil(remaining / dt * (1 - 1e-9));
+        dt = remaining / std::max(steps, 1.0);
+    }
+    return dt;
+}
+
+void MpsSolver::updateMasks()
+{
+    const auto& types = particles_.type();
+    const std::size_t count = types.size();
+    const bool neumann = schemes_.wallBoundary == WallBoundary::neumann;
+    fluidMask_.resize(count);
+    interactingMask_.resize(count);
+    densityMask_.resize(count);
+    surfaceCandidates_.resize(count);
+    coverMask_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        fluidMask_[i] = types[i] == fluid;
+        interactingMask_[i] = types[i] != dummy;
+        // Neumann walls: dummies are ignored altogether; standard walls: they fill n.
+        densityMask_[i] = neumann ? types[i] != dummy : 1;
+        surfaceCandidates_[i] = neumann ? types[i] == fluid : types[i] != dummy;
+        // Standard walls: dummies cover the wall particles' circles from outside.
+        coverMask_[i] = neumann ? types[i] != dummy : 1;
+    }
+}
+
+void MpsSolver::checkFinite(const char* stage) const
+{
+    const auto& x = particles_.position();
+    const auto& u = particles_.U();
+    const auto& p = particles_.p();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!x[i].allFinite() || !u[i].allFinite() || !std::isfinite(p[i])) {
+            std::ostringstream s;
+            s << "non-finite value after " << stage << " at time " << time_ << ", step "
+              << step_ + 1 << ": particle " << i << " (type " << particles_.type()[i]
+              << ") position " << vectorText(x[i]) << " U " << vectorText(u[i]) << " p " << p[i]
+              << "; the last state written is valid (try a smaller maxCo or maxDeltaT)";
+            throw Error(s.str());
+        }
+    }
+}
+
+void MpsSolver::removeEscapedParticles()
+{
+    const auto& x = particles_.position();
+    const auto& types = particles_.type();
+    std::vector<bool> remove(x.size(), false);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (types[i] == fluid && !domain_.contains(x[i], kernel_.dimension)) {
+            remove[i] = true;
+            if (count++ == 0) {
+                logWarning("time " + std::to_string(time_) + ", step " + std::to_string(step_ + 1) +
+                           ": particle " + std::to_string(i) + " at " + vectorText(x[i]) +
+                           " left the domain and is removed");
+            }
+        }
+    }
+    if (count == 0) {
+        return;
+    }
+    if (count > 1) {
+        logWarning(std::to_string(count) + " particles left the domain in this step");
+    }
+    removed_ += static_cast<label>(count);
+    const NeighbourList& list = compactedList_ ? *compactedList_ : search_->neighbours();
+    compactedList_ = compacted(list, remove);
+    particles_.removeIf(remove);
+    eraseRemoved(freeSurface_, remove);
+    eraseRemoved(nStar_, remove);
+    updateMasks();
+}
+
+void MpsSolver::advance(scalar dt)
+{
+    compactedList_.reset();
+    const std::size_t count = particles_.size();
+    updateMasks();
+    nCurrent_.resize(count);
+    nStar_.resize(count);
+    freeSurface_.resize(count);
+    acceleration_.assign(count, Vector::Zero());
+    pressureGradient_.resize(count);
+
+    const bool needStartNeighbours = schemes_.densityErrorCompensation ||
+                                     !models_->at(Stage::collision).empty() ||
+                                     !models_->at(Stage::explicitForces).empty();
+    if (needStartNeighbours) {
+        {
+            const auto scope = timers_.measure(TimedStage::neighbours);
+            search_->update(particles_.position());
+        }
+        {
+            const auto scope = timers_.measure(TimedStage::numberDensity);
+            numberDensity(search_->neighbours(), kernel_.reNumberDensity, densityMask_, nCurrent_);
+        }
+        StepContext context{kernel_, particles_, search_->neighbours(), time_, dt, step_};
+        if (!models_->at(Stage::collision).empty()) {
+            const auto scope = timers_.measure(TimedStage::collision);
+            for (Model* model : models_->at(Stage::collision)) {
+                model->collide(context);
+            }
+        }
+        if (!models_->at(Stage::explicitForces).empty()) {
+            const auto scope = timers_.measure(TimedStage::prediction);
+            for (Model* model : models_->at(Stage::explicitForces)) {
+                model->addAcceleration(context, acceleration_);
+            }
+        }
+    }
+
+    // Body forces at mid-step: second order for a time-dependent frame acceleration.
+    const Vector bodyForce = models_->bodyForce(time_ + 0.5 * dt);
+    {
+        const auto scope = timers_.measure(TimedStage::prediction);
+        startPositions_ = particles_.position();
+        predict(particles_, dt, bodyForce, acceleration_);
+    }
+    {
+        const auto scope = timers_.measure(TimedStage::neighbours);
+        search_->update(particles_.position());
+    }
+    const NeighbourList& list = search_->neighbours();
+    {
+        const auto scope = timers_.measure(TimedStage::numberDensity);
+        numberDensity(list, kernel_.reNumberDensity, densityMask_, nStar_);
+    }
+    {
+        const auto scope = timers_.measure(TimedStage::freeSurface);
+        freeSurfaceCount_ = detectFreeSurface(schemes_.freeSurface, kernel_, list,
+                                              particles_.position(), nStar_, surfaceCandidates_,
+                                              coverMask_, freeSurface_);
+    }
+    {
+        const auto scope = timers_.measure(TimedStage::assembly);
+        std::span<const scalar> compensation;
+        if (schemes_.densityErrorCompensation) {
+            auto& previous = particles_.get<scalar>(previousDensityField);
+            if (!havePrevious_) {
+                previous = nCurrent_;
+                havePrevious_ = true;
+            }
+            compensation_.resize(count);
+            densityErrorCompensation(nCurrent_, previous, kernel_.n0, rho_, dt, compensation_);
+            compensation = compensation_;
+        }
+        const PressureEquationInput input{list, particles_.position(), particles_.type(), nStar_,
+                                          freeSurface_, compensation, rho_, dt,
+                                          bodyForce - wallAcceleration_};
+        assemblePressureSystem(kernel_, schemes_.wallBoundary, input, system_);
+    }
+    {
+        const auto scope = timers_.measure(TimedStage::solve);
+        solution_ = system_.gather(particles_.p());
+        lastSolve_ = pressureSolver_->solve(system_.matrix, system_.source, solution_);
+        system_.scatter(solution_, particles_.p());
+        if (schemes_.clampNegativePressure) {
+            for (scalar& p : particles_.p()) {
+                p = std::max(p, scalar(0));
+            }
+        }
+    }
+    if (!lastSolve_.converged) {
+        ++failures_;
+        ++failuresInRow_;
+        std::ostringstream s;
+        s << "time " << time_ + dt << ", step " << step_ + 1 << ": pressure solve did not converge ("
+          << lastSolve_.iterations << " iterations, residual " << lastSolve_.residual << ", "
+          << failuresInRow_ << " in a row of at most " << pressureSettings_.maxFailures << ")";
+        if (failuresInRow_ >= pressureSettings_.maxFailures) {
+            throw Error(s.str() + "; giving up (raise maxIter or maxFailures in system/mpsSolution, "
+                                  "or lower maxCo)");
+        }
+        logWarning(s.str());
+    } else {
+        failuresInRow_ = 0;
+    }
+    {
+        const auto scope = timers_.measure(TimedStage::correction);
+        correct(particles_, list, kernel_, schemes_.gradient, rho_, dt, startPositions_,
+                interactingMask_, fluidMask_, pressureGradient_);
+    }
+    if (!models_->at(Stage::shifting).empty()) {
+        const auto scope = timers_.measure(TimedStage::shifting);
+        StepContext context{kernel_, particles_, list, time_, dt, step_};
+        for (Model* model : models_->at(Stage::shifting)) {
+            model->shift(context);
+        }
+    }
+    {
+        const auto scope = timers_.measure(TimedStage::checks);
+        checkFinite("the pressure correction");
+        if (schemes_.densityErrorCompensation) {
+            particles_.get<scalar>(previousDensityField) = nCurrent_;
+        }
+        auto& flags = particles_.get<label>(freeSurfaceField);
+        std::copy(freeSurface_.begin(), freeSurface_.end(), flags.begin());
+        removeEscapedParticles();
+    }
+}
+
+SolverState MpsSolver::state() const
+{
+    const NeighbourList& list = compactedList_ ? *compactedList_ : search_->neighbours();
+    return SolverState{case_, kernel_, time_, step_, deltaT_, particles_, list, nStar_,
+                       freeSurface_};
+}
+
+void MpsSolver::write()
+{
+    const auto scope = timers_.measure(TimedStage::output);
+    const std::string name = control_.timeName(time_);
+    Dictionary uniform("uniform/time");
+    uniform.set<scalar>("value", time_);
+    uniform.set<std::string>("name", name);
+    uniform.set<label>("index", step_);
+    uniform.set<scalar>("deltaT", deltaT_);
+    uniform.set<Vector>("wallAcceleration", wallAcceleration_);
+    uniform.set<label>("removedParticles", removed_);
+    writeTimeFolder(case_, name, particles_, uniform,
+                    TimeFolderWriteOptions{control_.writeFormat, control_.writePrecision});
+    for (const auto& object : functionObjects_) {
+        object->write(state());
+    }
+    log_ << "Writing time " << name << "\n";
+}
+
+RunSummary MpsSolver::run()
+{
+    RunSummary summary;
+    const auto wallStart = std::chrono::steady_clock::now();
+    const scalar startTime = time_;
+    const scalar span = control_.endTime - startTime;
+    int progressShown = 0;
+    const scalar endTolerance = 1e-9 * std::max(1.0, std::abs(control_.endTime));
+    if (!(time_ < control_.endTime - endTolerance)) {
+        log_ << "Nothing to do: start time " << startTimeName_ << " is not before endTime "
+             << control_.endTime << std::endl;
+        return summary;
+    }
+    label stepsSinceWrite = 0;
+    while (time_ < control_.endTime - endTolerance) {
+        const scalar dt = chooseDeltaT();
+        if (dt < 1e-6 * (control_.adjustTimeStep ? control_.maxDeltaT : control_.deltaT)) {
+            std::ostringstream s;
+            s << "time step collapsed to " << dt << " s at time " << time_ << ", step " << step_ + 1
+              << " (the fastest fluid particle moves at " << maxFluidSpeed()
+              << " m/s): the flow has blown up; the last state written is valid";
+            throw Error(s.str());
+        }
+        const scalar previousTime = time_;
+        advance(dt);
+        time_ = previousTime + dt;
+        deltaT_ = dt;
+        ++step_;
+        ++stepsSinceWrite;
+        ++summary.steps;
+        std::size_t fluidCount = 0;
+        for (const label t : particles_.type()) {
+            fluidCount += t == fluid;
+        }
+        summary.fluidParticleSteps += static_cast<scalar>(fluidCount);
+
+        bool writeNow = false;
+        const scalar interval = control_.writeInterval;
+        switch (control_.writeControl) {
+        case ControlDict::WriteControl::timeStep:
+            writeNow = stepsSinceWrite >= static_cast<label>(std::llround(interval));
+            break;
+        case ControlDict::WriteControl::runTime:
+        case ControlDict::WriteControl::adjustableRunTime:
+            writeNow = std::floor(time_ / interval + 1e-6) > std::floor(previousTime / interval + 1e-6);
+            break;
+        }
+        const bool atEnd = !(time_ < control_.endTime - endTolerance);
+        if (atEnd) {
+            time_ = control_.endTime;
+        }
+        if (writeNow || atEnd) {
+            // The time of a written state is the value its folder name says, so that a run
+            // restarted from the folder continues from exactly the same time.
+            time_ = std::stod(control_.timeName(time_));
+        }
+        {
+            const auto scope = timers_.measure(TimedStage::functionObjects);
+            const SolverState current = state();
+            for (const auto& object : functionObjects_) {
+                object->execute(current);
+            }
+        }
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "Time = %-12.6g deltaT = %-10.4g Co = %-8.3g p: %d iterations, residual "
+                      "%.3g  freeSurface = %zu\n",
+                      time_, dt, maxFluidSpeed() * dt / kernel_.l0, lastSolve_.iterations,
+                      lastSolve_.residual, freeSurfaceCount_);
+        log_ << line;
+        if (writeNow || atEnd) {
+            write();
+            stepsSinceWrite = 0;
+        }
+        const scalar done = span > 0 ? (time_ - startTime) / span : 1;
+        if (static_cast<int>(done * 10) > progressShown) {
+            progressShown = static_cast<int>(done * 10);
+            const scalar elapsed =
+                std::chrono::duration<scalar>(std::chrono::steady_clock::now() - wallStart).count();
+            log_ << "Progress " << static_cast<int>(std::round(100 * done)) << "%: step " << step_
+                 << ", time " << time_ << ", elapsed " << seconds(elapsed) << ", ETA "
+                 << seconds(done > 0 ? elapsed * (1 - done) / done : 0) << std::endl;
+        }
+    }
+    for (const auto& object : functionObjects_) {
+        object->end();
+    }
+    summary.wallTime =
+        std::chrono::duration<scalar>(std::chrono::steady_clock::now() - wallStart).count();
+    summary.removedParticles = removed_;
+    summary.pressureFailures = failures_;
+
+    log_ << "\nExecutionTime = " << summary.wallTime << " s  (" << summary.steps << " steps)\n";
+    log_ << "Stage times:\n";
+    timers_.print(log_, summary.fluidParticleSteps);
+    const scalar perParticleStep =
+        summary.fluidParticleSteps > 0 ? 1e6 * summary.wallTime / summary.fluidParticleSteps : 0;
+    log_ << "Fluid particle-steps: " << summary.fluidParticleSteps << ", "
+         << (summary.wallTime > 0 ? summary.fluidParticleSteps / summary.wallTime : 0)
+         << " per second, " << perParticleStep << " us per particle-step\n";
+    log_ << "Particles removed (left the domain): " << removed_
+         << "; pressure solves not converged: " << failures_ << std::endl;
+    return summary;
+}
+
+} // namespace mps

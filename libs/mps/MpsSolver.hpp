@@ -1,0 +1,126 @@
+#pragma once
+// Description
+//     The MPS time loop of Sun, Djidjeli, Xing, Cheng & Javed ("Some modifications of MPS
+//     method for incompressible free surface flow"): reads a case, advances the particles
+//     by the projection method and writes time folders. One step, each stage in its file:
+//       1. neighbours at r^n and n^n (only when ECS, collision or an explicit model needs
+//          them); collision models on velocities
+//       2. prediction: u* = u^n + dt (f + explicit accelerations), r* = r^n + dt u*
+//       3. neighbours and number density n* at r*; free-surface detection
+//       4. assembly and solve of <lap p> = rho (n0 - n*)/(n0 dt^2) + ECS, p = 0 on the surface
+//       5. correction: u^(n+1) = u* - dt <grad p>/rho, r^(n+1) = r^n + dt u^(n+1)
+//       6. shifting models on positions; particles outside the domain are removed
+//     Every step is checked (non-finite values, pressure solves that do not converge)
+//     before anything is written, so a failing run never leaves a bad time folder.
+//
+//     Each time folder also holds the label field `freeSurface` (1 on the free surface of
+//     the step's predicted positions). Restart state written with each time folder: the
+//     field `nPrevious` (n^n, for the
+//     ECS of the next step), and in uniform/time the step index, deltaT, the wall
+//     acceleration and the number of particles removed so far. The time step follows from
+//     the state alone (CFL on the current velocities, shortened to meet write and end
+//     times), so a run split in two gives the result of one run.
+//
+// Usage
+//     mps::FunctionObjectRegistry registry;
+//     mps::addSolverFunctionObjects(registry);
+//     mps::MpsSolver solver(mps::Case(root), registry, std::cout);
+//     solver.run();
+
+#include "core/Case.hpp"
+#include "core/ControlDict.hpp"
+#include "core/ParticleFields.hpp"
+#include "mps/FunctionObject.hpp"
+#include "mps/KernelConstants.hpp"
+#include "mps/Lattice.hpp"
+#include "mps/MpsSchemes.hpp"
+#include "mps/NeighbourSearch.hpp"
+#include "mps/PressurePoisson.hpp"
+#include "mps/PressureSolver.hpp"
+#include "mps/StageTimers.hpp"
+#include "mps/models/ModelTable.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+struct RunSummary {
+    label steps = 0;
+    scalar wallTime = 0;            // seconds
+    scalar fluidParticleSteps = 0;  // sum over steps of the fluid particle count
+    label removedParticles = 0;
+    int pressureFailures = 0;       // non-converged solves (warnings)
+};
+
+class MpsSolver {
+public:
+    MpsSolver(Case simulationCase, const FunctionObjectRegistry& functionObjects, std::ostream& log);
+    ~MpsSolver();
+
+    // Runs from the start time to endTime; throws mps::Error on a fatal failure.
+    RunSummary run();
+
+    const StageTimers& timers() const { return timers_; }
+    const ParticleFields& particles() const { return particles_; }
+    const KernelConstants& kernel() const { return kernel_; }
+    scalar time() const { return time_; }
+
+private:
+    void readStartTime();
+    void logSetup();
+    scalar chooseDeltaT() const;
+    scalar maxFluidSpeed() const;
+    void advance(scalar deltaT);
+    void updateMasks();
+    void checkFinite(const char* stage) const;
+    void removeEscapedParticles();
+    void write();
+    SolverState state() const;
+
+    Case case_;
+    std::ostream& log_;
+    ControlDict control_;
+    Lattice lattice_;
+    MpsSchemes schemes_;
+    KernelConstants kernel_;
+    scalar rho_ = 0;
+    PressureSolverSettings pressureSettings_;
+    std::unique_ptr<PressureSolver> pressureSolver_;
+    std::unique_ptr<ModelTable> models_;
+    std::unique_ptr<NeighbourSearch> search_;
+    std::vector<std::unique_ptr<FunctionObject>> functionObjects_;
+    Box domain_;
+
+    ParticleFields particles_;
+    scalar time_ = 0;
+    std::string startTimeName_;
+    label step_ = 0;
+    scalar deltaT_ = 0;
+    // a_wall of the Neumann condition, the last step's (the next one's is not known yet).
+    // Walls are at rest in the frame a case is computed in, so it stays as restored.
+    Vector wallAcceleration_ = Vector::Zero();
+    label removed_ = 0;
+    bool havePrevious_ = false;
+    int failuresInRow_ = 0;
+    int failures_ = 0;
+
+    // Per-step work arrays (sized with the particles).
+    std::vector<std::uint8_t> fluidMask_, interactingMask_, densityMask_, surfaceCandidates_, coverMask_;
+    std::vector<std::uint8_t> freeSurface_;
+    std::vector<scalar> nCurrent_, nStar_, compensation_;
+    std::vector<Vector> startPositions_, acceleration_, pressureGradient_;
+    PressureSystem system_;
+    DenseVector solution_;
+    std::optional<NeighbourList> compactedList_;  // the list after particles were removed
+    std::size_t freeSurfaceCount_ = 0;
+    SolveResult lastSolve_;
+
+    StageTimers timers_;
+};
+
+} // namespace mps

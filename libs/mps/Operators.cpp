@@ -1,0 +1,101 @@
+#include "mps/Operators.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask, std::span<scalar> n)
+{
+    const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        scalar sum = 0;
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const scalar r = list.distances[k];
+            if (r < re && neighbourMask[list.indices[k]]) {
+                sum += re / r - 1;
+            }
+        }
+        n[i] = sum;
+    }
+}
+
+void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
+              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
+              Mask targetMask, std::span<Vector> result)
+{
+    const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
+    const scalar re = kernel.reGradient;
+    const scalar factor = kernel.dimension / kernel.n0Gradient;
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        if (!targetMask[i]) {
+            result[i].setZero();
+            continue;
+        }
+        scalar reference = phi[i];
+        if (scheme == GradientScheme::minimumPressure) {
+            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                const auto j = list.indices[k];
+                if (list.distances[k] < re && neighbourMask[j]) {
+                    reference = std::min(reference, phi[j]);
+                }
+            }
+        }
+        Vector sum = Vector::Zero();
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const auto j = list.indices[k];
+            const scalar r = list.distances[k];
+            if (r < re && neighbourMask[j]) {
+                const scalar w = re / r - 1;
+                sum += ((phi[j] - reference) * w / (r * r)) * (positions[j] - positions[i]);
+            }
+        }
+        result[i] = factor * sum;
+    }
+}
+
+namespace {
+
+template <class T>
+void laplacianOf(const NeighbourList& list, const KernelConstants& kernel, std::span<const T> phi,
+                 Mask neighbourMask, Mask targetMask, std::span<T> result, const T& zero)
+{
+    const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
+    const scalar re = kernel.reLaplacian;
+    const scalar factor = 2 * kernel.dimension / (kernel.n0Laplacian * kernel.lambdaLaplacian);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        if (!targetMask[i]) {
+            result[i] = zero;
+            continue;
+        }
+        T sum = zero;
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const auto j = list.indices[k];
+            const scalar r = list.distances[k];
+            if (r < re && neighbourMask[j]) {
+                sum += (re / r - 1) * (phi[j] - phi[i]);
+            }
+        }
+        result[i] = factor * sum;
+    }
+}
+
+} // namespace
+
+void laplacian(const NeighbourList& list, const KernelConstants& kernel,
+               std::span<const scalar> phi, Mask neighbourMask, Mask targetMask,
+               std::span<scalar> result)
+{
+    laplacianOf<scalar>(list, kernel, phi, neighbourMask, targetMask, result, 0.0);
+}
+
+void laplacian(const NeighbourList& list, const KernelConstants& kernel,
+               std::span<const Vector> phi, Mask neighbourMask, Mask targetMask,
+               std::span<Vector> result)
+{
+    laplacianOf<Vector>(list, kernel, phi, neighbourMask, targetMask, result, Vector::Zero());
+}
+
+} // namespace mps

@@ -1,0 +1,60 @@
+#pragma once
+// Description
+//     Assembly of the pressure Poisson equation at the predicted positions (stage
+//     "assembly"):
+//         <lap p>_i = rho (n0 - n*_i) / (n0 dt^2) + ECS_i
+//     for every fluid particle not on the free surface (p = 0 there), with the wall
+//     treatment of system/mpsSchemes:
+//       neumann         each first-layer wall particle w takes the pressure of its nearest
+//                       fluid particle f plus the hydrostatic-like jump of the Neumann
+//                       condition n.grad p = rho n.(f - a_wall):
+//                           p_w - p_f = rho (f - a_wall).(r_w - r_f)
+//                       (f: body force per unit mass; a_wall: the wall's acceleration of the
+//                       last step). Dummies take no part. The wall rows are not symmetric.
+//                       A wall particle with no fluid neighbour keeps p = 0.
+//       dummyParticles  wall particles solve the Poisson equation like fluid particles
+//                       (and are tested for the free surface); dummies only count in the
+//                       number density. The matrix is symmetric.
+//     Wall rows are scaled by 2d/lambda, the size of a Laplacian row's diagonal, so all
+//     rows are of one magnitude.
+
+#include "core/Types.hpp"
+#include "mps/KernelConstants.hpp"
+#include "mps/MpsSchemes.hpp"
+#include "mps/NeighbourList.hpp"
+#include "mps/PressureSolver.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace mps {
+
+struct PressureEquationInput {
+    const NeighbourList& neighbours;        // at the predicted positions
+    std::span<const Vector> positions;      // predicted
+    std::span<const label> types;           // ParticleType values
+    std::span<const scalar> numberDensity;  // n*, radius reNumberDensity
+    std::span<const std::uint8_t> freeSurface;
+    std::span<const scalar> compensation;   // ECS_i, or empty when switched off
+    scalar rho = 1000;
+    scalar deltaT = 0;
+    Vector wallForce = Vector::Zero();      // f - a_wall for the Neumann rows
+};
+
+struct PressureSystem {
+    SparseMatrix matrix;
+    DenseVector source;
+    std::vector<std::int64_t> unknownOf;   // per particle: row index, or -1 (p = 0)
+    std::vector<std::uint32_t> particleOf; // per row: the particle
+
+    std::size_t size() const { return particleOf.size(); }
+    // Initial guess from a pressure field; the solution back into it (p = 0 off the system).
+    DenseVector gather(std::span<const scalar> p) const;
+    void scatter(const DenseVector& x, std::span<scalar> p) const;
+};
+
+void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wall,
+                            const PressureEquationInput& input, PressureSystem& system);
+
+} // namespace mps

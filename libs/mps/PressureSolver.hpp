@@ -1,0 +1,78 @@
+#pragma once
+// Description
+//     Linear solvers for the pressure Poisson equation, selected in system/mpsSolution.
+//     Iterative solves start from the last pressure (warm start).
+//       BiCGSTAB  Eigen's stabilised bi-conjugate gradients, for the non-symmetric matrix
+//                 the Neumann wall rows give; preconditioner none | diagonal | ILUT
+//                 (Eigen's IncompleteLUT, with dropTolerance and fillFactor)
+//       UMFPACK   SuiteSparse's multifrontal LU (direct, any matrix)
+//       KLU       SuiteSparse's sparse LU for circuit-like matrices (direct, any matrix)
+//       CHOLMOD   SuiteSparse's supernodal Cholesky of -A: only for a symmetric matrix,
+//                 i.e. `wallBoundary dummyParticles;`
+//     The residual reported is |b - A x| / |b| (|A x| when b = 0). A solve that stops above
+//     the tolerance is reported as not converged; the caller decides what that means.
+//
+// Usage (system/mpsSolution)
+//     pressure
+//     {
+//         solver          BiCGSTAB;   // BiCGSTAB | UMFPACK | KLU | CHOLMOD
+//         preconditioner  diagonal;   // none | diagonal | ILUT   (BiCGSTAB only)
+//         dropTolerance   1e-4;       // ILUT only
+//         fillFactor      10;         // ILUT only
+//         tolerance       1e-8;
+//         maxIter         1000;
+//         maxFailures     10;         // non-converged solves in a row before giving up
+//     }
+
+#include "core/Dictionary.hpp"
+#include "core/Types.hpp"
+
+#include <Eigen/SparseCore>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+using SparseMatrix = Eigen::SparseMatrix<scalar, Eigen::RowMajor, int>;
+using DenseVector = Eigen::VectorXd;
+
+struct PressureSolverSettings {
+    std::string solver = "BiCGSTAB";
+    std::string preconditioner = "diagonal";
+    scalar dropTolerance = 1e-4;
+    int fillFactor = 10;
+    scalar tolerance = 1e-8;
+    int maxIter = 1000;
+    int maxFailures = 10;
+
+    // Reads the `pressure` sub-dictionary of system/mpsSolution.
+    static PressureSolverSettings read(const Dictionary& mpsSolution);
+};
+
+struct SolveResult {
+    int iterations = 0;
+    scalar residual = 0;
+    bool converged = false;
+};
+
+class PressureSolver {
+public:
+    virtual ~PressureSolver() = default;
+
+    // Solves A x = b; x holds the initial guess on entry.
+    virtual SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x) = 0;
+    // True when the method is only valid for a symmetric matrix.
+    virtual bool needsSymmetricMatrix() const { return false; }
+    // "BiCGSTAB (diagonal)", "UMFPACK", ...: for the log.
+    virtual std::string description() const = 0;
+
+    static std::unique_ptr<PressureSolver> New(const PressureSolverSettings& settings);
+    static std::vector<std::string> names();
+};
+
+// |b - A x| / |b|, or |A x| when b is zero.
+scalar relativeResidual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x);
+
+} // namespace mps

@@ -1,0 +1,35 @@
+#pragma once
+// Description
+//     Collision handling of the paper (after Koh, Gao & Luo 2012), before each step: a
+//     pair predicted to come closer than rmin within the step loses its approach speed.
+//     For fluid particle i and neighbour j (fluid or wall) with e_ij = (r_j - r_i)/r_ij and
+//     normal relative speed v_n = (u_j - u_i).e_ij:
+//         if v_n < 0 and r_ij + v_n dt <= rmin:   du_i += eps v_n e_ij
+//     eps = 0.5 against a fluid particle (both change, momentum is kept, the relative
+//     normal speed becomes zero) and 1.0 against a wall particle (the wall is unaffected).
+//     The paper calls this relative velocity "tangential"; it is the component along the
+//     line of centres that brings two particles together, so that is the one removed
+//     (the tangential one cannot close the gap). Corrections are computed from the
+//     velocities at the start of the stage and then applied together.
+//
+// Usage
+//     constant/mpsModels:  models (gravity collision);  collisionCoeffs { rmin 0.3; }  // l0
+
+#include "mps/models/ModelTable.hpp"
+
+namespace mps {
+
+class Collision final : public Model {
+public:
+    explicit Collision(const ModelSetup& setup);
+
+    std::string name() const override { return "collision"; }
+    std::vector<Stage> stages() const override { return {Stage::collision}; }
+    void collide(StepContext& context) override;
+
+private:
+    scalar rmin_;
+    std::vector<Vector> change_;
+};
+
+} // namespace mps

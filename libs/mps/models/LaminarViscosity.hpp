@@ -1,0 +1,31 @@
+#pragma once
+// Description
+//     Newtonian viscous stress for incompressible flow, nu lap(u), with the MPS Laplacian
+//     (radius reLaplacian) over fluid and wall neighbours, added explicitly in the
+//     prediction u* = u^n + dt (f + nu lap u^n). The paper's cases are inviscid; list the
+//     model only when viscosity matters (e.g. slow flows, low Reynolds numbers).
+//
+// Usage
+//     constant/mpsModels:          models (gravity laminarViscosity);
+//     constant/physicalProperties: rho 1000; nu 1e-6;
+
+#include "mps/models/ModelTable.hpp"
+
+namespace mps {
+
+class LaminarViscosity final : public Model {
+public:
+    explicit LaminarViscosity(const ModelSetup& setup);
+
+    std::string name() const override { return "laminarViscosity"; }
+    std::vector<Stage> stages() const override { return {Stage::explicitForces}; }
+    void addAcceleration(StepContext& context, std::span<Vector> acceleration) override;
+
+private:
+    scalar nu_;
+    std::vector<Vector> laplacianU_;
+    std::vector<std::uint8_t> neighbourMask_;
+    std::vector<std::uint8_t> targetMask_;
+};
+
+} // namespace mps

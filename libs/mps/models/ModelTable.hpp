@@ -1,0 +1,51 @@
+#pragma once
+// Description
+//     The models a case lists in constant/mpsModels, constructed in the listed order from
+//     the built-in table (gravity, laminarViscosity, collision, shifting,
+//     frameAcceleration). An unknown name is fatal and lists the valid ones; a model that
+//     is not listed is never constructed. Each model reads its `<name>Coeffs` dictionary
+//     (and any constant/ file it needs, e.g. constant/g for gravity).
+//
+// Usage (constant/mpsModels)
+//     models          (gravity shifting collision);
+//     collisionCoeffs { rmin 0.3; }    // in l0
+//     shiftingCoeffs  { r0 0.99; }     // in l0
+
+#include "core/Case.hpp"
+#include "mps/KernelConstants.hpp"
+#include "mps/models/Model.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps {
+
+struct ModelSetup {
+    const Case& simulationCase;
+    const Dictionary& coeffs;  // <name>Coeffs, empty when absent
+    const KernelConstants& kernel;
+};
+
+using ModelFactory = std::function<std::unique_ptr<Model>(const ModelSetup&)>;
+
+class ModelTable {
+public:
+    // Reads constant/mpsModels and constructs the listed models.
+    ModelTable(const Case& simulationCase, const KernelConstants& kernel);
+
+    static std::vector<std::string> names();  // the built-in models
+
+    const std::vector<std::unique_ptr<Model>>& models() const { return models_; }
+    // The models joining a stage, in listed order.
+    const std::vector<Model*>& at(Stage stage) const;
+    bool has(const std::string& modelName) const;
+    Vector bodyForce(scalar time) const;
+
+private:
+    std::vector<std::unique_ptr<Model>> models_;
+    std::vector<std::vector<Model*>> byStage_;
+};
+
+} // namespace mps

@@ -1,0 +1,128 @@
+#pragma once
+// Test cases built in code: a rectangular tank (one wall layer and dummy layers around
+// the bottom and both sides, open at the top) with a block of fluid in its bottom-left
+// corner, written as a case directory the mpsSolve binary can run. Shared by the solver
+// tests and the solver benchmark.
+
+#include "core/Case.hpp"
+#include "core/Dictionary.hpp"
+#include "core/ParticleFields.hpp"
+#include "core/TimeFolder.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace mps::test {
+
+struct TankSpec {
+    scalar l0 = 0.01;
+    int tankColumns = 20;  // inner width in l0
+    int tankRows = 30;     // wall height in l0
+    int fluidColumns = 20;
+    int fluidRows = 20;
+    int wallLayers = 3;    // the first is `wall`, the others `dummy`
+};
+
+inline ParticleFields makeTank(const TankSpec& spec)
+{
+    std::vector<Vector> x;
+    std::vector<label> type;
+    for (int b = -spec.wallLayers; b < spec.tankRows; ++b) {
+        for (int a = -spec.wallLayers; a < spec.tankColumns + spec.wallLayers; ++a) {
+            const int outside = std::max({a < 0 ? -a : 0, a >= spec.tankColumns ? a - spec.tankColumns + 1 : 0,
+                                          b < 0 ? -b : 0});
+            const bool isFluid = a >= 0 && a < spec.fluidColumns && b >= 0 && b < spec.fluidRows;
+            if (outside == 0 && !isFluid) {
+                continue;
+            }
+            x.emplace_back((a + 0.5) * spec.l0, (b + 0.5) * spec.l0, 0.0);
+            type.push_back(outside == 0   ? static_cast<label>(ParticleType::fluid)
+                           : outside == 1 ? static_cast<label>(ParticleType::wall)
+                                          : static_cast<label>(ParticleType::dummy));
+        }
+    }
+    ParticleFields fields(x.size());
+    fields.position() = x;
+    fields.type() = type;
+    auto& shape = fields.add<label>("shape", 0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        shape[i] = type[i] == static_cast<label>(ParticleType::fluid) ? 1 : 0;
+    }
+    return fields;
+}
+
+// The text of each case file, by path relative to the case; tests edit entries before writing.
+struct CaseFiles {
+    std::map<std::string, std::string> text;
+
+    explicit CaseFiles(const TankSpec& spec)
+    {
+        std::ostringstream lattice;
+        lattice.precision(17);
+        lattice << "dimension 2;\nl0 " << spec.l0 << ";\nshapes (tank column);\nboundsMin ("
+                << -spec.wallLayers * spec.l0 << ' ' << -spec.wallLayers * spec.l0 << " 0);\nboundsMax ("
+                << (spec.tankColumns + spec.wallLayers) * spec.l0 << ' ' << spec.tankRows * spec.l0
+                << " 0);\n";
+        text["constant/lattice"] = lattice.str();
+        text["constant/g"] = "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n";
+        text["constant/physicalProperties"] = "rho 1000;\n";
+        text["constant/mpsModels"] = "models (gravity shifting collision);\n";
+        text["system/controlDict"] =
+            "startFrom latestTime;\nstartTime 0;\nstopAt endTime;\nendTime 1;\ndeltaT 0.001;\n"
+            "writeControl adjustableRunTime;\nwriteInterval 0.5;\nwriteFormat binary;\n"
+            "writePrecision 10;\ntimeFormat general;\ntimePrecision 6;\nadjustTimeStep yes;\n"
+            "maxCo 0.2;\nmaxDeltaT 0.001;\nfunctions { }\n";
+        text["system/mpsSchemes"] = "neighbourSearch smallCellDirect;\n";
+        text["system/mpsSolution"] =
+            "pressure { solver BiCGSTAB; preconditioner diagonal; tolerance 1e-9; maxIter 2000; "
+            "maxFailures 10; }\n";
+    }
+
+    void write(const std::filesystem::path& root, const ParticleFields& fields) const
+    {
+        std::filesystem::remove_all(root);
+        std::filesystem::create_directories(root / "constant");
+        std::filesystem::create_directories(root / "system");
+        for (const auto& [path, body] : text) {
+            const std::string object = std::filesystem::path(path).filename().string();
+            Dictionary::parse(body, object).writeFile(root / path, "dictionary", object);
+        }
+        writeTimeFolder(Case(root), "0", fields, Dictionary(), {WriteFormat::binary, 17});
+    }
+};
+
+inline std::filesystem::path scratchCase(const std::string& name)
+{
+    return std::filesystem::temp_directory_path() / ("mps-test-solver-" + std::to_string(::getpid()) + "-" + name);
+}
+
+struct RunResult {
+    int exitCode = -1;
+    std::string log;
+};
+
+// Runs a built tool on the case and returns its exit code and combined output.
+inline RunResult runTool(const std::string& tool, const std::filesystem::path& root)
+{
+    const auto logFile = root / ("log." + tool);
+    const std::string command = std::string(MPS_BINARY_DIR) + "/" + tool + " -case " + root.string() +
+                                " > " + logFile.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    RunResult result;
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(logFile);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    result.log = buffer.str();
+    return result;
+}
+
+} // namespace mps::test
