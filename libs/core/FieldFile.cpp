@@ -3,8 +3,8 @@
 #include "core/Dictionary.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <array>
+#include <bit>
 #include <cctype>
 #include <charconv>
 #include <cstring>
@@ -121,7 +121,7 @@ void writeBinaryValues(std::ostream& stream, const FieldData& data)
 // Reading
 
 // Where the FoamFile header of `text` ends (one past its closing brace), skipping the
-// banner comments before it. Nothing when there is no complete header.
+// banner comments before it; when there is no complete header, where and why.
 struct HeaderScan {
     std::size_t end = 0;          // one past '}'
     std::size_t problemAt = 0;    // where the scan failed

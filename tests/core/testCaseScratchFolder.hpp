@@ -37,6 +37,9 @@ private:
 inline void writeText(const std::filesystem::path& file, const std::string& text)
 {
     std::filesystem::create_directories(file.parent_path());
+    // A new file rather than a truncated one: ext4 flushes truncated-and-rewritten files to
+    // disk on close, which makes tests that rewrite one file hundreds of times slow.
+    std::filesystem::remove(file);
     std::ofstream out(file, std::ios::binary);
     out << text;
 }
