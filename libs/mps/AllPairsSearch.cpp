@@ -14,8 +14,7 @@ AllPairsSearch::AllPairsSearch(const NeighbourSearchSettings& settings) : Neighb
 void AllPairsSearch::update(std::span<const Vector> positions)
 {
     ++statistics_.updates;
-    ++statistics_.listBuilds;
-    NeighbourSearchTimer timer(statistics_.listBuildSeconds);
+    NeighbourSearchTimer timer(statistics_.listBuild);
     if (settings_.dimension == 2) {
         search<2>(positions);
     } else {

@@ -23,13 +23,11 @@ template <int Dim>
 void CellLinkedSearch::search(std::span<const Vector> positions)
 {
     {
-        ++statistics_.cellBuilds;
-        NeighbourSearchTimer timer(statistics_.cellBuildSeconds);
+        NeighbourSearchTimer timer(statistics_.cellBuild);
         grid_.build(positions, Dim, settings_.radius * (1 + cellSizeMargin), settings_.radius);
         neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
     }
-    ++statistics_.listBuilds;
-    NeighbourSearchTimer timer(statistics_.listBuildSeconds);
+    NeighbourSearchTimer timer(statistics_.listBuild);
     const scalar radius2 = settings_.radius * settings_.radius;
     const scalar* x = sorted_.data();
     neighbourRows::buildOwnRows(list_, grid_.order(), [&](std::size_t s, auto&& emit) {

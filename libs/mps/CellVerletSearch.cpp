@@ -11,13 +11,19 @@ CellVerletSearch::CellVerletSearch(const NeighbourSearchSettings& settings)
 void CellVerletSearch::update(std::span<const Vector> positions)
 {
     ++statistics_.updates;
+    bool rebuild = false;
+    {
+        // The displacement check is part of every refinement's cost.
+        NeighbourSearchTimer timer(statistics_.listBuild, false);
+        rebuild = skin_.exceeded(positions);
+    }
     if (settings_.dimension == 2) {
-        if (skin_.exceeded(positions)) {
+        if (rebuild) {
             buildCandidates<2>(positions);
         }
         refine<2>(positions);
     } else {
-        if (skin_.exceeded(positions)) {
+        if (rebuild) {
             buildCandidates<3>(positions);
         }
         refine<3>(positions);
@@ -35,13 +41,11 @@ void CellVerletSearch::buildCandidates(std::span<const Vector> positions)
 {
     const scalar cutoff = (settings_.radius + settings_.skin) * (1 + candidateCutoffMargin);
     {
-        ++statistics_.cellBuilds;
-        NeighbourSearchTimer timer(statistics_.cellBuildSeconds);
+        NeighbourSearchTimer timer(statistics_.cellBuild);
         grid_.build(positions, Dim, cutoff * (1 + cellSizeMargin), cutoff);
         neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
     }
-    ++statistics_.verletBuilds;
-    NeighbourSearchTimer timer(statistics_.verletBuildSeconds);
+    NeighbourSearchTimer timer(statistics_.verletBuild);
     const scalar cutoff2 = cutoff * cutoff;
     const scalar* x = sorted_.data();
     candidateBuilder_.build(grid_.particleCount(), candidateOffsets_, candidates_,
@@ -58,20 +62,10 @@ void CellVerletSearch::buildCandidates(std::span<const Vector> positions)
 template <int Dim>
 void CellVerletSearch::refine(std::span<const Vector> positions)
 {
-    ++statistics_.listBuilds;
-    NeighbourSearchTimer timer(statistics_.listBuildSeconds);
+    NeighbourSearchTimer timer(statistics_.listBuild);
     neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
-    const scalar radius2 = settings_.radius * settings_.radius;
-    const scalar* x = sorted_.data();
-    neighbourRows::buildOwnRows(list_, grid_.order(), [&](std::size_t s, auto&& emit) {
-        for (std::size_t k = candidateOffsets_[s]; k < candidateOffsets_[s + 1]; ++k) {
-            const std::size_t b = candidates_[k];
-            const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
-            if (r2 < radius2) {
-                emit(b, r2);
-            }
-        }
-    });
+    neighbourRows::refineOwnRows<Dim>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_,
+                                      settings_.radius * settings_.radius);
 }
 
 } // namespace mps

@@ -8,19 +8,19 @@
 //
 //       buildOwnRows          each particle finds all its partners itself (both directions):
 //                             a count pass, a prefix sum and a fill pass, in parallel over
-//                             particles with nothing shared
-//       SymmetricRowBuilder   each pair is found once, from its lower sorted index, and
-//                             written to both rows. Threads own contiguous ranges of sorted
-//                             particles; the lower half of a row (partners below it) is
-//                             counted per thread in a window of the sorted indices the
-//                             thread's stencils reach, so the fill pass writes to disjoint
-//                             places. Rows are: partners below in ascending sorted order,
-//                             then partners above in search order, whatever the thread count.
+//                             particles with nothing shared (the search runs twice: cheaper
+//                             than buffering when each pair is measured from both sides)
+//       refineOwnRows         buildOwnRows from a full Verlet list
+//       SymmetricRowBuilder   each pair is found once, from its lower sorted index, kept in
+//                             the thread's pair buffer and written to both rows. Threads own
+//                             contiguous ranges of sorted particles; the lower half of a row
+//                             (partners below it) is counted per thread in a window of the
+//                             sorted indices the thread's stencils reach, so the fill pass
+//                             writes to disjoint places. Rows are: partners below in
+//                             ascending sorted order, then partners above in search order,
+//                             whatever the thread count.
 //       CandidateRowBuilder   rows in sorted order (a Verlet list), appended by each thread to
 //                             its own buffer in one pass and then concatenated
-//
-//     The searches run twice in the first two (count, then fill) rather than buffering
-//     pairs: distances are cheap to recompute and the neighbour list is the only big array.
 
 #include "core/Types.hpp"
 #include "mps/NeighbourList.hpp"
@@ -129,16 +129,37 @@ void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, con
     }
 }
 
+// Rows of a full Verlet list (sorted indices, both directions) refined to the neighbour
+// list: each particle measures its own candidates, so rows are filled independently.
+template <int Dim>
+void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, const scalar* sorted,
+                   std::span<const std::size_t> candidateOffsets,
+                   std::span<const std::uint32_t> candidates, scalar radius2)
+{
+    buildOwnRows(list, order, [&](std::size_t s, auto&& emit) {
+        for (std::size_t k = candidateOffsets[s]; k < candidateOffsets[s + 1]; ++k) {
+            const std::size_t b = candidates[k];
+            const scalar r2 = distanceSquared<Dim>(sorted + Dim * s, sorted + Dim * b);
+            if (r2 < radius2) {
+                emit(b, r2);
+            }
+        }
+    });
+}
+
 class SymmetricRowBuilder {
 public:
-    // forEachUpper(s, emit) emits only partners b > s; reachEnd(s) bounds them: b < reachEnd(s),
-    // non-decreasing in s.
-    template <class ForEachUpper, class ReachEnd>
-    void build(NeighbourList& list, std::span<const std::uint32_t> order,
-               const ForEachUpper& forEachUpper, const ReachEnd& reachEnd)
+    // Assembles rows from pairs found once. forEachUpper(s, emit) calls emit(b, r2) for
+    // partners b > s only, all below reachEnd(s) (non-decreasing in s); rowOf(s) is the row
+    // of sorted particle s; resize(total) sizes the output; write(place, partner, value)
+    // stores one entry, value = valueOf(r2) computed once per pair.
+    template <class ForEachUpper, class ReachEnd, class RowOf, class Resize, class ValueOf, class Write>
+    void build(std::size_t n, std::vector<std::size_t>& offsets, const ForEachUpper& forEachUpper,
+               const ReachEnd& reachEnd, const RowOf& rowOf, const Resize& resize,
+               const ValueOf& valueOf, const Write& write)
     {
-        const std::size_t n = order.size();
-        list.offsets.assign(n + 1, 0);
+        offsets.assign(n + 1, 0);
+        upperCount_.resize(n);
         upperCursor_.resize(n);
         windows_.resize(static_cast<std::size_t>(maxThreadCount()));
 
@@ -152,35 +173,37 @@ public:
             own.begin = begin;
             own.end = end > begin ? std::max(end, reachEnd(end - 1)) : begin;
             own.lower.assign(own.end - own.begin, 0);
+            own.pairs.clear();
 
+            // Find the pairs once, keep them, and count the entries of both rows.
             for (std::size_t s = begin; s < end; ++s) {
-                std::size_t count = 0;
-                forEachUpper(s, [&](std::size_t b, scalar) {
-                    ++count;
+                const std::size_t before = own.pairs.size();
+                forEachUpper(s, [&](std::size_t b, scalar r2) {
+                    own.pairs.push_back({static_cast<std::uint32_t>(b), r2});
                     ++own.lower[b - own.begin];
                 });
-                upperCursor_[s] = count;
+                upperCount_[s] = static_cast<std::uint32_t>(own.pairs.size() - before);
             }
 #pragma omp barrier
             for (std::size_t s = begin; s < end; ++s) {
-                std::size_t count = upperCursor_[s];
+                std::size_t count = upperCount_[s];
                 for (std::size_t t = 0; t < threads; ++t) {
                     if (windows_[t].contains(s)) {
                         count += windows_[t].lower[s - windows_[t].begin];
                     }
                 }
-                list.offsets[order[s] + 1] = count;
+                offsets[rowOf(s) + 1] = count;
             }
 #pragma omp barrier
 #pragma omp single
             {
-                prefixSum(list.offsets);
-                list.indices.resize(list.offsets[n]);
-                list.distances.resize(list.offsets[n]);
+                prefixSum(offsets);
+                resize(offsets[n]);
             }
-            // Each thread's lower entries of row s follow those of the threads before it.
+            // Each thread's lower entries of row s follow those of the threads before it;
+            // the counts become fill cursors.
             for (std::size_t s = begin; s < end; ++s) {
-                std::size_t place = list.offsets[order[s]];
+                std::size_t place = offsets[rowOf(s)];
                 for (std::size_t t = 0; t < threads; ++t) {
                     Window& window = windows_[t];
                     if (window.contains(s)) {
@@ -192,29 +215,64 @@ public:
                 upperCursor_[s] = place;
             }
 #pragma omp barrier
+            const Pair* pair = own.pairs.data();
             for (std::size_t s = begin; s < end; ++s) {
-                const std::uint32_t self = order[s];
-                forEachUpper(s, [&](std::size_t b, scalar r2) {
-                    const scalar r = std::sqrt(r2);
-                    const std::size_t above = upperCursor_[s]++;
-                    list.indices[above] = order[b];
-                    list.distances[above] = r;
-                    const std::size_t below = own.lower[b - own.begin]++;
-                    list.indices[below] = self;
-                    list.distances[below] = r;
-                });
+                std::size_t above = upperCursor_[s];
+                for (std::uint32_t k = 0; k < upperCount_[s]; ++k, ++pair) {
+                    const auto value = valueOf(pair->r2);
+                    write(above++, pair->b, value);
+                    write(own.lower[pair->b - own.begin]++, s, value);
+                }
             }
         }
     }
 
+    // The neighbour list, rows in the caller's particle order.
+    template <class ForEachUpper, class ReachEnd>
+    void buildList(NeighbourList& list, std::span<const std::uint32_t> order,
+                   const ForEachUpper& forEachUpper, const ReachEnd& reachEnd)
+    {
+        build(
+            order.size(), list.offsets, forEachUpper, reachEnd, [&](std::size_t s) { return order[s]; },
+            [&](std::size_t total) {
+                list.indices.resize(total);
+                list.distances.resize(total);
+            },
+            [](scalar r2) { return std::sqrt(r2); },
+            [&](std::size_t place, std::size_t partner, scalar r) {
+                list.indices[place] = order[partner];
+                list.distances[place] = r;
+            });
+    }
+
+    // A full Verlet list, rows and entries in sorted indices.
+    template <class ForEachUpper, class ReachEnd>
+    void buildCandidates(std::size_t n, std::vector<std::size_t>& offsets,
+                         std::vector<std::uint32_t>& candidates, const ForEachUpper& forEachUpper,
+                         const ReachEnd& reachEnd)
+    {
+        build(
+            n, offsets, forEachUpper, reachEnd, [](std::size_t s) { return s; },
+            [&](std::size_t total) { candidates.resize(total); }, [](scalar) { return 0; },
+            [&](std::size_t place, std::size_t partner, int) {
+                candidates[place] = static_cast<std::uint32_t>(partner);
+            });
+    }
+
 private:
+    struct Pair {
+        std::uint32_t b;
+        scalar r2;
+    };
     struct Window {
         std::size_t begin = 0;
         std::size_t end = 0;
         // Counts of lower partners per sorted particle, then the fill cursors.
         std::vector<std::size_t> lower;
+        std::vector<Pair> pairs;  // the pairs this thread found, in the order found
         bool contains(std::size_t s) const { return s >= begin && s < end; }
     };
+    std::vector<std::uint32_t> upperCount_;
     std::vector<std::size_t> upperCursor_;
     std::vector<Window> windows_;
 };

@@ -1,50 +1,59 @@
 #pragma once
 // Description
 //     What a neighbour search did since it was created: how often each phase ran and the
-//     wall-clock time spent in it. The benchmark compares strategies phase by phase (as
-//     Sun et al. do in their figure 3) and the tests check the Verlet rebuild rule with it.
-//       cell build     sorting the particles into cells (and copying positions in cell order)
-//       Verlet build   generating the candidate list within radius + skin
-//       list build     the neighbour list itself: refined from the Verlet list, or searched
-//                      directly in the cells
-
-#include "core/Types.hpp"
+//     time spent in it. The benchmark compares strategies phase by phase (as Sun et al. do
+//     in their figure 3) and the tests check the Verlet rebuild rule with it.
+//       cellBuild     sorting the particles into cells (and copying positions in cell order)
+//       verletBuild   generating the candidate list within radius + skin
+//       listBuild     the neighbour list itself: refined from the Verlet list, or searched
+//                     directly in the cells
+//     Wall-clock time is what a run costs; processor time (of the whole process, all
+//     threads) is what a single-threaded measurement on a busy machine can still trust.
 
 #include <chrono>
 #include <cstddef>
+#include <ctime>
 
 namespace mps {
 
-struct NeighbourSearchStatistics {
-    std::size_t updates = 0;
-    std::size_t cellBuilds = 0;
-    std::size_t verletBuilds = 0;  // the first build counts; rebuilds are verletBuilds - 1
-    std::size_t listBuilds = 0;
-
-    double cellBuildSeconds = 0;
-    double verletBuildSeconds = 0;
-    double listBuildSeconds = 0;
-
-    double totalSeconds() const { return cellBuildSeconds + verletBuildSeconds + listBuildSeconds; }
+struct NeighbourSearchPhase {
+    std::size_t calls = 0;
+    double seconds = 0;
+    double cpuSeconds = 0;
 };
 
-// Adds the time from construction to destruction to a counter.
+struct NeighbourSearchStatistics {
+    std::size_t updates = 0;
+    NeighbourSearchPhase cellBuild;
+    NeighbourSearchPhase verletBuild;  // the first build counts: rebuilds are calls - 1
+    NeighbourSearchPhase listBuild;
+
+    double totalSeconds() const { return cellBuild.seconds + verletBuild.seconds + listBuild.seconds; }
+};
+
+// Adds the time from construction to destruction to a phase and counts one call of it
+// (or none, for work that belongs to a phase timed elsewhere).
 class NeighbourSearchTimer {
 public:
-    explicit NeighbourSearchTimer(double& seconds)
-        : seconds_(seconds), start_(std::chrono::steady_clock::now())
+    explicit NeighbourSearchTimer(NeighbourSearchPhase& phase, bool countsCall = true)
+        : phase_(phase), countsCall_(countsCall), start_(std::chrono::steady_clock::now()),
+          cpuStart_(std::clock())
     {
     }
     ~NeighbourSearchTimer()
     {
-        seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        phase_.calls += countsCall_ ? 1 : 0;
+        phase_.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        phase_.cpuSeconds += double(std::clock() - cpuStart_) / CLOCKS_PER_SEC;
     }
     NeighbourSearchTimer(const NeighbourSearchTimer&) = delete;
     NeighbourSearchTimer& operator=(const NeighbourSearchTimer&) = delete;
 
 private:
-    double& seconds_;
+    NeighbourSearchPhase& phase_;
+    bool countsCall_;
     std::chrono::steady_clock::time_point start_;
+    std::clock_t cpuStart_;
 };
 
 } // namespace mps

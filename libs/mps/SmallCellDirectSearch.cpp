@@ -27,16 +27,14 @@ template <int Dim>
 void SmallCellDirectSearch::search(std::span<const Vector> positions)
 {
     {
-        ++statistics_.cellBuilds;
-        NeighbourSearchTimer timer(statistics_.cellBuildSeconds);
+        NeighbourSearchTimer timer(statistics_.cellBuild);
         grid_.build(positions, Dim, settings_.l0 * (1 + cellSizeMargin), settings_.radius);
         neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
     }
-    ++statistics_.listBuilds;
-    NeighbourSearchTimer timer(statistics_.listBuildSeconds);
+    NeighbourSearchTimer timer(statistics_.listBuild);
     const scalar radius2 = settings_.radius * settings_.radius;
     const scalar* x = sorted_.data();
-    rowBuilder_.build(
+    rowBuilder_.buildList(
         list_, grid_.order(),
         [&](std::size_t s, auto&& emit) {
             grid_.forEachAbove(s, [&](std::size_t b) {

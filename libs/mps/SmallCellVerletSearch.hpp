@@ -6,10 +6,11 @@
 //     only in the small cells that can hold one (about 4/9 of the 3x3 big cells' area);
 //     and each pair is checked once: cells are visited in number order (rows bottom to
 //     top), only the cells of higher number in that neighbourhood are searched, and pairs
-//     within a cell once (about 2/9 of the traditional area overall). The Verlet list holds
-//     each candidate pair once, so the refinement at every update also measures each pair
-//     once and writes it to both rows (beyond the paper, which refines per particle). The
-//     list is rebuilt when some particle has moved more than skin/2 since it was built.
+//     within a cell once (about 2/9 of the traditional area overall); a found pair enters
+//     both particles' Verlet lists. Every update refines each particle's neighbours from
+//     its own list, as the paper does (refining each pair once from a half list measured
+//     slower: writing the other half of the rows scatters over memory). The list is
+//     rebuilt when some particle has moved more than skin/2 since it was built.
 //
 // Usage (system/mpsSchemes)
 //     neighbourSearch  smallCellVerlet;
@@ -39,11 +40,10 @@ private:
     NeighbourSearchSkin skin_;
     CellGrid grid_;
     std::vector<scalar> sorted_;  // positions in the cell order of the last build
-    // Candidates above each sorted particle (b > s), in sorted indices.
+    // Candidates of each sorted particle (both directions), in sorted indices.
     std::vector<std::size_t> candidateOffsets_;
     std::vector<std::uint32_t> candidates_;
-    neighbourRows::CandidateRowBuilder candidateBuilder_;
-    neighbourRows::SymmetricRowBuilder rowBuilder_;
+    neighbourRows::SymmetricRowBuilder candidateBuilder_;
 };
 
 } // namespace mps

@@ -208,9 +208,9 @@ TEST_CASE("Verlet strategies stay exact over 200 steps of random motion and rebu
     REQUIRE(expectedBuilds > 3);
     REQUIRE(expectedBuilds < 100);
     for (auto* search : {cellVerlet.get(), smallCellVerlet.get()}) {
-        REQUIRE(search->statistics().verletBuilds == expectedBuilds);
+        REQUIRE(search->statistics().verletBuild.calls == expectedBuilds);
         REQUIRE(search->statistics().updates == 200);
-        REQUIRE(search->statistics().listBuilds == 200);
+        REQUIRE(search->statistics().listBuild.calls == 200);
     }
 }
 
@@ -232,7 +232,7 @@ TEST_CASE("The Verlet list is rebuilt when a displacement first exceeds half the
                 moving[17].x() += settings.skin / 8;
             }
             search->update(moving);
-            buildsAfter.push_back(search->statistics().verletBuilds);
+            buildsAfter.push_back(search->statistics().verletBuild.calls);
         }
         REQUIRE(buildsAfter[0] == 1);
         REQUIRE(buildsAfter[4] == 1);
