@@ -59,9 +59,9 @@ std::size_t sizeOf(const FieldData& data)
 
 ParticleFields::ParticleFields(std::size_t count) : size_(count)
 {
-    add<Vector>("position", Vector::Zero());
-    add<Vector>("U", Vector::Zero());
-    add<scalar>("p", 0);
+    add<Vector>("position");
+    add<Vector>("U");
+    add<scalar>("p");
     add<label>("type", static_cast<label>(ParticleType::fluid));
 }
 
@@ -76,11 +76,7 @@ void ParticleFields::resize(std::size_t count)
         std::visit(
             [count](auto& values) {
                 using Value = typename std::decay_t<decltype(values)>::value_type;
-                if constexpr (std::is_same_v<Value, Vector>) {
-                    values.resize(count, Vector::Zero());
-                } else {
-                    values.resize(count, Value{0});
-                }
+                values.resize(count, zeroValue<Value>());
             },
             field);
     }

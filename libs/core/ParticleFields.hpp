@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -34,6 +35,16 @@ template <> constexpr FieldKind fieldKindOf<scalar>() { return FieldKind::scalar
 template <> constexpr FieldKind fieldKindOf<Vector>() { return FieldKind::vector; }
 template <> constexpr FieldKind fieldKindOf<label>() { return FieldKind::label; }
 
+// The value new particles get; `Vector{}` would leave Eigen's components uninitialised.
+template <class T> T zeroValue()
+{
+    if constexpr (std::is_same_v<T, Vector>) {
+        return Vector::Zero();
+    } else {
+        return T{0};
+    }
+}
+
 class ParticleFields {
 public:
     explicit ParticleFields(std::size_t count = 0);
@@ -54,7 +65,7 @@ public:
 
     // Registers a field (filled with `initial`), or returns the existing one of the same kind;
     // an existing field of another kind is an error naming both kinds.
-    template <class T> std::vector<T>& add(const std::string& name, const T& initial = T{});
+    template <class T> std::vector<T>& add(const std::string& name, const T& initial = zeroValue<T>());
     // Throws an Error naming the field (and the kind found) when absent or of another kind.
     template <class T> std::vector<T>& get(const std::string& name);
     template <class T> const std::vector<T>& get(const std::string& name) const;

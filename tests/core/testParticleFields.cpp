@@ -57,6 +57,8 @@ TEST_CASE("fields are registered by name and kind", "[ParticleFields]")
     CHECK(kindOf(fields.data("numberDensity")) == FieldKind::scalar);
     CHECK(sizeOf(fields.data("numberDensity")) == 3);
     CHECK(std::string(kindName(FieldKind::label)) == "label");
+    CHECK(fields.add<Vector>("gradient") == VectorField(3, Vector::Zero()));  // zero by default
+    CHECK(fields.add<label>("cell") == LabelField(3, 0));
 
     CHECK_THROWS_WITH(fields.add<label>("numberDensity"),
                       "particle field 'numberDensity' is a scalar field, not a label field");
