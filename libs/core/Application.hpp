@@ -4,8 +4,12 @@
 //     Boost.ProgramOptions and accepted in OpenFOAM's single-dash spelling (`-case DIR`,
 //     `-help`, `-latestTime`) as well as with two dashes. An unknown option prints the
 //     message and the usage and exits with 1. A short banner (tool, version, case, date,
-//     host) opens the log; every Error or std::exception escaping the tool is printed once
-//     as `--> FATAL ERROR: ...` (with the file and line it concerns) and exits with 1.
+//     host, PID) opens the log; every Error or std::exception escaping the tool is printed
+//     once as `--> FATAL ERROR: ...` (with the file and line it concerns) and exits with 1.
+//     `-help` prints the usage and `-version` the version, both exiting with 0. Options
+//     cannot be abbreviated. A lone dash before a digit or a point is a negative number
+//     (`-scale -1.5`), not an option. The case directory is opened inside run(), so a
+//     missing one is a FATAL ERROR like any other.
 //
 // Usage
 //     int main(int argc, char* argv[])
@@ -38,7 +42,14 @@ public:
     const Case& simulationCase() const;
     const TimeSelectionOptions& times() const { return times_; }
     bool has(const std::string& option) const { return values_.count(option) > 0; }
-    template <class T> T get(const std::string& option) const { return values_[option].as<T>(); }
+    // The value of an option; one that was not given (and has no default) is an Error.
+    template <class T> T get(const std::string& option) const
+    {
+        if (!has(option)) {
+            throw Error("option -" + option + " is required but was not given");
+        }
+        return values_[option].as<T>();
+    }
     const boost::program_options::variables_map& values() const { return values_; }
 
 private:

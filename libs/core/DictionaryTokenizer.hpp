@@ -13,7 +13,8 @@
 //       (so `1e-05`, `linear<scalar>`, `p_rgh`, `a,b` are single words). A word that begins
 //       like a number (a digit, or a sign or point followed by one) must be a valid number
 //       and becomes a number token; `$name` is a macro and `#name` a directive (both kept
-//       as word tokens with their first character).
+//       as word tokens with their first character). Parentheses always end a word, so
+//       OpenFOAM's `div(phi,U)`-style keywords are not supported (no mps file uses them).
 //     - Control characters and bytes outside ASCII are rejected outside strings and comments.
 //     Every token carries the file and line it came from.
 

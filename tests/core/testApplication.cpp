@@ -188,6 +188,15 @@ TEST_CASE("An Error escaping the body is printed once as FATAL ERROR with its fi
     CHECK(unpositioned.err == "\n--> FATAL ERROR: out of memory\n");
 }
 
+TEST_CASE("Asking for an option that was not given is a FATAL ERROR naming it", "[application]")
+{
+    ScratchCase scratch;
+    Application app = postProcessor();
+    const auto result = run(app, {"-case", scratch.root.string()}, [](const Arguments& args) { args.get<double>("scale"); });
+    CHECK(result.exitCode == 1);
+    CHECK(result.err == "\n--> FATAL ERROR: option -scale is required but was not given\n");
+}
+
 TEST_CASE("A missing case directory is a FATAL ERROR, not a crash", "[application]")
 {
     Application app = postProcessor();

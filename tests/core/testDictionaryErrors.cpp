@@ -322,6 +322,8 @@ TEST_CASE("Missing keywords and unknown words come with the closest spelling", "
     {
         CHECK(errorMessage([] { controlDict("").get<scalar>("endTime"); })
               == "system/controlDict: keyword 'endTime' is undefined in dictionary 'controlDict'");
+        CHECK(errorMessage([] { Dictionary::readFile(dataDir + "/empty").get<label>("nParticles"); })
+              == dataDir + "/empty: keyword 'nParticles' is undefined in dictionary 'empty'");
         CHECK(errorMessage([] { controlDict("/* only a comment */\n").subDict("functions"); })
               == "system/controlDict: keyword 'functions' is undefined in dictionary 'controlDict'");
     }
