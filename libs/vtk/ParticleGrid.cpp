@@ -34,7 +34,7 @@ std::vector<std::size_t> keptParticles(const ParticleFields& particles, Particle
     kept.reserve(particles.size());
     const auto& type = particles.type();
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (passes(filter, type[i])) {
+        if (keepsParticleType(filter, type[i])) {
             kept.push_back(i);
         }
     }
@@ -102,7 +102,7 @@ const char* particleTypeFilterName(ParticleTypeFilter filter)
     return "all";
 }
 
-bool passes(ParticleTypeFilter filter, label type)
+bool keepsParticleType(ParticleTypeFilter filter, label type)
 {
     const bool fluid = type == static_cast<label>(ParticleType::fluid);
     switch (filter) {

@@ -34,7 +34,7 @@ ParticleTypeFilter parseParticleTypeFilter(std::string_view word);
 const char* particleTypeFilterName(ParticleTypeFilter filter);
 
 // Whether a particle of this type (the value of its `type` field) passes the filter.
-bool passes(ParticleTypeFilter filter, label type);
+bool keepsParticleType(ParticleTypeFilter filter, label type);
 
 struct ParticleGridOptions {
     std::vector<std::string> fields;  // empty: every registered field but `position`

@@ -13,7 +13,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <filesystem>
-#include <string_view>
 
 namespace mps {
 

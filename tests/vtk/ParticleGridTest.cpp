@@ -60,8 +60,8 @@ TEST_CASE("type filter names", "[vtk][grid]")
     CHECK(parseParticleTypeFilter("all") == ParticleTypeFilter::all);
     CHECK_THROWS_WITH(parseParticleTypeFilter("dummy"),
                       "unknown particle type selection 'dummy'; expected one of: fluid wall all");
-    CHECK(passes(ParticleTypeFilter::wall, static_cast<label>(ParticleType::dummy)));
-    CHECK_FALSE(passes(ParticleTypeFilter::fluid, static_cast<label>(ParticleType::dummy)));
+    CHECK(keepsParticleType(ParticleTypeFilter::wall, static_cast<label>(ParticleType::dummy)));
+    CHECK_FALSE(keepsParticleType(ParticleTypeFilter::fluid, static_cast<label>(ParticleType::dummy)));
 }
 
 TEST_CASE("an unknown field is an error naming the origin and the available fields", "[vtk][grid]")

@@ -158,7 +158,9 @@ void checkGridMatches(vtkUnstructuredGrid& grid, const ParticleFields& particles
 {
     std::vector<std::size_t> kept;
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (passes(filter, particles.type()[i])) {
+        // The documented rule, restated here rather than taken from the library under test.
+        const bool fluid = particles.type()[i] == 0;
+        if (filter == ParticleTypeFilter::all || (filter == ParticleTypeFilter::fluid) == fluid) {
             kept.push_back(i);
         }
     }
