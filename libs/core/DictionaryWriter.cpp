@@ -143,7 +143,9 @@ void writeValue(std::string& out, const std::string& indent, const std::vector<T
 
 void writeEntries(std::string& out, const Dictionary& dict, const std::string& indent, bool skipHeader)
 {
+    // Sub-dictionaries stand apart: a blank line before and after each.
     const auto& entries = dict.entries();
+    bool blankLineBefore = true;
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const Entry& e = entries[i];
         if (skipHeader && e.keyword() == "FoamFile") {
@@ -151,14 +153,19 @@ void writeEntries(std::string& out, const Dictionary& dict, const std::string& i
         }
         const std::string keyword = keywordText(e.keyword());
         if (e.isDict()) {
+            if (!blankLineBefore) {
+                out += "\n";
+            }
             out += indent + keyword + "\n" + indent + "{\n";
             writeEntries(out, e.dict(), indent + "    ", false);
             out += indent + "}\n";
             if (i + 1 < entries.size()) {
                 out += "\n";
             }
+            blankLineBefore = true;
             continue;
         }
+        blankLineBefore = false;
         out += indent + keyword;
         if (!e.tokens().empty()) {
             out += std::string(keyword.size() < keywordWidth ? keywordWidth - keyword.size() : 1, ' ');

@@ -81,6 +81,7 @@ TEST_CASE("toString lays entries out as OpenFOAM does", "[dictionary][writer]")
              "writeInterval   100;\n"
              "adjustTimeStep  true;\n"
              "averyveryverylongkeyword x;\n"
+             "\n"
              "functions\n"
              "{\n"
              "    probes1\n"
