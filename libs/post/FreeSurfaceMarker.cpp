@@ -25,7 +25,7 @@ std::vector<std::uint8_t> markFreeSurface(const ParticleFields& particles, const
     std::vector<std::uint8_t> fluid(count);
     std::vector<std::uint8_t> counted(count);
     for (std::size_t i = 0; i < count; ++i) {
-        fluid[i] = particles.isFluid(i);
+        fluid[i] = type[i] == static_cast<label>(ParticleType::fluid);
         counted[i] = dummiesCount || type[i] != static_cast<label>(ParticleType::dummy);
     }
     std::vector<scalar> n(count, 0);

@@ -93,6 +93,7 @@ PointSampler::PointSampler(std::vector<Vector> points, const PointSamplerSetting
 void PointSampler::locate(const ParticleFields& particles)
 {
     const auto& position = particles.position();
+    const auto& type = particles.type();  // looked up by name once, not per particle
     const scalar re = settings_.radius;
     const scalar rMin = settings_.l0 / 100;
     const scalar re2 = re * re;
@@ -113,7 +114,7 @@ void PointSampler::locate(const ParticleFields& particles)
             const scalar r = std::max(std::sqrt(r2), rMin);
             const scalar w = weight(r, re);
             allDensity += w;
-            if (particles.isFluid(j)) {
+            if (type[j] == static_cast<label>(ParticleType::fluid)) {
                 stencil.particles.push_back(j);
                 stencil.weights.push_back(w);
                 distances.push_back(r);

@@ -63,9 +63,10 @@ std::vector<std::size_t> WaveGaugeSampler::column(const ParticleFields& particle
                                                   scalar horizontalReach) const
 {
     const auto& position = particles.position();
+    const auto& type = particles.type();  // looked up by name once, not per particle
     std::vector<std::size_t> members;
     for (std::size_t j = 0; j < particles.size(); ++j) {
-        if (particles.isFluid(j) &&
+        if (type[j] == static_cast<label>(ParticleType::fluid) &&
             horizontalDistance(position[j], locations_[g], settings_.dimension) < horizontalReach) {
             members.push_back(j);
         }
