@@ -1,6 +1,7 @@
 #include "core/Dictionary.hpp"
 #include "core/DictionaryTokenizer.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -77,7 +78,7 @@ public:
     {
         includeChain_.push_back(fileName);
         includeIdentities_.push_back(identity(fileName));
-        const std::vector<Token> tokens = tokenizeDictionary(text, fileName);
+        std::vector<Token> tokens = tokenizeDictionary(text, fileName);
         std::size_t pos = 0;
         scopes_.push_back(&into);
         parseEntries(tokens, pos, into, nullptr);
@@ -95,7 +96,7 @@ private:
     }
 
     // Reads entries until the end of the tokens, or until the '}' closing `opening`.
-    void parseEntries(const std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict,
+    void parseEntries(std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict,
                       const Token* opening)
     {
         while (pos < tokens.size()) {
@@ -125,7 +126,7 @@ private:
         }
     }
 
-    void parseDirective(const std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
+    void parseDirective(std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
     {
         const Token& directive = tokens[pos++];
         if (directive.text != "#include") {
@@ -152,7 +153,7 @@ private:
         const std::string text = readText(file, directive.where, "include file");
         includeChain_.push_back(file.string());
         includeIdentities_.push_back(fileIdentity);
-        const std::vector<Token> included = tokenizeDictionary(text, file.string());
+        std::vector<Token> included = tokenizeDictionary(text, file.string());
         std::size_t includedPos = 0;
         parseEntries(included, includedPos, dict, nullptr);
         includeChain_.pop_back();
@@ -160,7 +161,7 @@ private:
     }
 
     // `$dict` standing as an entry: its entries are merged into this dictionary.
-    void mergeMacro(const std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
+    void mergeMacro(std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
     {
         const Token& macro = tokens[pos++];
         const Entry& referenced = resolve(macro);
@@ -177,7 +178,7 @@ private:
         }
     }
 
-    void parseEntry(const std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
+    void parseEntry(std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
     {
         const Token& keyword = tokens[pos++];
         if (pos >= tokens.size()) {
@@ -207,20 +208,21 @@ private:
                 return;
             }
         }
-        merge(dict, Entry(keyword.text, expandMacros(value), keyword.where));
+        merge(dict, Entry(keyword.text, expandMacros(std::move(value)), keyword.where));
     }
 
-    // The tokens up to the ';' that ends the value, with brackets balanced.
-    static std::vector<Token> parseValue(const std::vector<Token>& tokens, std::size_t& pos, const Token& keyword)
+    // The tokens up to the ';' that ends the value, with brackets balanced (moved out of
+    // `tokens`: long lists are not copied).
+    static std::vector<Token> parseValue(std::vector<Token>& tokens, std::size_t& pos, const Token& keyword)
     {
         std::vector<Token> value;
-        std::vector<const Token*> open;
+        std::vector<Token> open;  // copies: the tokens themselves move into `value`
         const std::string which = "the value of keyword '" + keyword.text + "'";
         while (true) {
             if (pos >= tokens.size()) {
                 if (!open.empty()) {
-                    throw Error("'" + open.back()->text + "' in " + which + " is not closed before the end of the file",
-                                open.back()->where);
+                    throw Error("'" + open.back().text + "' in " + which + " is not closed before the end of the file",
+                                open.back().where);
                 }
                 throw Error("expected ';' after " + which + ", found the end of the file", lastLine(value, keyword));
             }
@@ -235,21 +237,21 @@ private:
                         throw Error("lists nested deeper than " + std::to_string(maxNesting) + " levels in " + which,
                                     token.where);
                     }
-                    open.push_back(&token);
+                    open.push_back(token);
                 } else if (c == ')' || c == ']') {
                     const char expected = c == ')' ? '(' : '[';
                     if (open.empty()) {
                         throw Error("unbalanced '" + token.text + "' in " + which, token.where);
                     }
-                    if (open.back()->text[0] != expected) {
-                        throw Error("'" + token.text + "' closes the '" + open.back()->text + "' of line "
-                                        + std::to_string(open.back()->where.line) + " in " + which,
+                    if (open.back().text[0] != expected) {
+                        throw Error("'" + token.text + "' closes the '" + open.back().text + "' of line "
+                                        + std::to_string(open.back().where.line) + " in " + which,
                                     token.where);
                     }
                     open.pop_back();
                 } else if (c == ';') {
-                    throw Error("';' inside the unclosed '" + open.back()->text + "' of line "
-                                    + std::to_string(open.back()->where.line) + " in " + which,
+                    throw Error("';' inside the unclosed '" + open.back().text + "' of line "
+                                    + std::to_string(open.back().where.line) + " in " + which,
                                 token.where);
                 } else if (c == '{') {
                     // Most likely the next entry's keyword was swallowed: `a 1 <newline> b { }`.
@@ -263,7 +265,7 @@ private:
             } else if (isDirective(token)) {
                 throw Error("directive '" + token.text + "' inside " + which, token.where);
             }
-            value.push_back(token);
+            value.push_back(std::move(tokens[pos - 1]));
         }
     }
 
@@ -272,8 +274,11 @@ private:
         return value.empty() ? keyword.where : value.back().where;
     }
 
-    std::vector<Token> expandMacros(const std::vector<Token>& value) const
+    std::vector<Token> expandMacros(std::vector<Token> value) const
     {
+        if (std::none_of(value.begin(), value.end(), isMacro)) {
+            return value;
+        }
         std::vector<Token> expanded;
         expanded.reserve(value.size());
         for (const Token& token : value) {
