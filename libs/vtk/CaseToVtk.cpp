@@ -13,9 +13,7 @@
 namespace mps {
 
 CaseToVtk::CaseToVtk(const Case& simulationCase, CaseToVtkOptions options)
-    : case_(simulationCase),
-      options_(std::move(options)),
-      allTimes_(simulationCase.times()),
+    : case_(simulationCase), options_(std::move(options)), allTimes_(simulationCase.times()),
       index_(TimeSeriesIndex::read(folder(), simulationCase.name()))
 {
 }

@@ -37,7 +37,7 @@ struct CaseToVtkOptions {
 
 struct ConvertedTime {
     std::filesystem::path file;
-    std::size_t particles = 0;  // after the type filter
+    std::size_t particles = 0; // after the type filter
 };
 
 class CaseToVtk {

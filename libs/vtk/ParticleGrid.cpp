@@ -80,7 +80,8 @@ vtkSmartPointer<vtkDataArray> makeArray(const std::string& name, const FieldData
 
 ParticleTypeFilter parseParticleTypeFilter(std::string_view word)
 {
-    for (auto filter : {ParticleTypeFilter::all, ParticleTypeFilter::fluid, ParticleTypeFilter::wall}) {
+    for (auto filter :
+         {ParticleTypeFilter::all, ParticleTypeFilter::fluid, ParticleTypeFilter::wall}) {
         if (word == particleTypeFilterName(filter)) {
             return filter;
         }
@@ -92,12 +93,9 @@ ParticleTypeFilter parseParticleTypeFilter(std::string_view word)
 const char* particleTypeFilterName(ParticleTypeFilter filter)
 {
     switch (filter) {
-    case ParticleTypeFilter::fluid:
-        return "fluid";
-    case ParticleTypeFilter::wall:
-        return "wall";
-    case ParticleTypeFilter::all:
-        break;
+    case ParticleTypeFilter::fluid: return "fluid";
+    case ParticleTypeFilter::wall: return "wall";
+    case ParticleTypeFilter::all: break;
     }
     return "all";
 }
@@ -106,12 +104,9 @@ bool keepsParticleType(ParticleTypeFilter filter, label type)
 {
     const bool fluid = type == static_cast<label>(ParticleType::fluid);
     switch (filter) {
-    case ParticleTypeFilter::fluid:
-        return fluid;
-    case ParticleTypeFilter::wall:
-        return !fluid;
-    case ParticleTypeFilter::all:
-        break;
+    case ParticleTypeFilter::fluid: return fluid;
+    case ParticleTypeFilter::wall: return !fluid;
+    case ParticleTypeFilter::all: break;
     }
     return true;
 }

@@ -37,7 +37,7 @@ const char* particleTypeFilterName(ParticleTypeFilter filter);
 bool keepsParticleType(ParticleTypeFilter filter, label type);
 
 struct ParticleGridOptions {
-    std::vector<std::string> fields;  // empty: every registered field but `position`
+    std::vector<std::string> fields; // empty: every registered field but `position`
     ParticleTypeFilter types = ParticleTypeFilter::all;
 };
 
@@ -49,8 +49,8 @@ std::vector<std::string> selectedFields(const ParticleFields& particles,
                                         const ParticleGridOptions& options,
                                         const std::string& origin = "the particle set");
 
-vtkSmartPointer<vtkUnstructuredGrid> makeParticleGrid(const ParticleFields& particles,
-                                                      const ParticleGridOptions& options = {},
-                                                      const std::string& origin = "the particle set");
+vtkSmartPointer<vtkUnstructuredGrid>
+makeParticleGrid(const ParticleFields& particles, const ParticleGridOptions& options = {},
+                 const std::string& origin = "the particle set");
 
 } // namespace mps

@@ -26,8 +26,7 @@ scalar parseTime(const std::string& text, const std::filesystem::path& file)
     const char* end = text.data() + text.size();
     const auto [stop, failed] = std::from_chars(text.data(), end, value);
     if (failed != std::errc{} || stop != end) {
-        throw Error("bad time '" + text + "' in " + file.string() + "; expected a number",
-                    {file.string(), 0});
+        throw Error("bad time '" + text + "' in " + file.string() + "; expected a number");
     }
     return value;
 }
@@ -70,7 +69,7 @@ void writeAtomically(const std::filesystem::path& file, const std::string& text)
         if (!out) {
             std::error_code ignored;
             std::filesystem::remove(temporary, ignored);
-            throw Error("cannot write " + file.string(), {file.string(), 0});
+            throw Error("cannot write " + file.string());
         }
     }
     std::error_code failed;
@@ -79,8 +78,7 @@ void writeAtomically(const std::filesystem::path& file, const std::string& text)
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
         throw Error("cannot rename " + temporary.string() + " to " + file.string() + ": " +
-                        failed.message(),
-                    {file.string(), 0});
+                    failed.message());
     }
 }
 
@@ -119,13 +117,12 @@ void TimeSeriesIndex::readSeries()
             insert(item.get<std::string>("name"), parseTime(item.get<std::string>("time"), file));
         }
     } catch (const pt::file_parser_error& bad) {
-        throw Error("cannot parse " + file.string() + ": " + bad.message() +
+        throw Error("cannot parse the index: " + bad.message() +
                         "; expected ParaView's JSON file series",
                     {file.string(), static_cast<int>(bad.line())});
     } catch (const pt::ptree_error& bad) {
         throw Error("cannot read " + file.string() + ": " + bad.what() +
-                        "; expected {\"files\": [{\"name\": ..., \"time\": ...}]}",
-                    {file.string(), 0});
+                    "; expected {\"files\": [{\"name\": ..., \"time\": ...}]}");
     }
 }
 
@@ -142,13 +139,11 @@ void TimeSeriesIndex::readPvd()
             }
         }
     } catch (const pt::file_parser_error& bad) {
-        throw Error("cannot parse " + file.string() + ": " + bad.message() +
-                        "; expected a VTKFile Collection",
+        throw Error("cannot parse the index: " + bad.message() + "; expected a VTKFile Collection",
                     {file.string(), static_cast<int>(bad.line())});
     } catch (const pt::ptree_error& bad) {
         throw Error("cannot read " + file.string() + ": " + bad.what() +
-                        "; expected <VTKFile><Collection><DataSet timestep=... file=.../>",
-                    {file.string(), 0});
+                    "; expected <VTKFile><Collection><DataSet timestep=... file=.../>");
     }
 }
 

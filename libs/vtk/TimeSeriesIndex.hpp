@@ -29,7 +29,7 @@
 namespace mps {
 
 struct TimeSeriesEntry {
-    std::string file;  // relative to the index's folder
+    std::string file; // relative to the index's folder
     scalar time = 0;
 };
 

@@ -28,10 +28,10 @@ void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkF
     writer->SetHeaderTypeToUInt64();
     if (format == VtkFormat::ascii) {
         writer->SetDataModeToAscii();
-        writer->SetCompressorTypeToNone();  // the writer compresses by default
+        writer->SetCompressorTypeToNone(); // the writer compresses by default
     } else {
         writer->SetDataModeToAppended();
-        writer->EncodeAppendedDataOff();  // raw bytes: a quarter smaller and faster than base64
+        writer->EncodeAppendedDataOff(); // raw bytes: a quarter smaller and faster than base64
         writer->SetCompressorTypeToZLib();
     }
 
@@ -39,7 +39,7 @@ void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkF
     if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
-        throw Error("cannot write VTK file " + file.string(), {file.string(), 0});
+        throw Error("cannot write VTK file " + file.string());
     }
     std::error_code failed;
     std::filesystem::rename(temporary, file, failed);
@@ -47,8 +47,7 @@ void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkF
         std::error_code ignored;
         std::filesystem::remove(temporary, ignored);
         throw Error("cannot rename " + temporary.string() + " to " + file.string() + ": " +
-                        failed.message(),
-                    {file.string(), 0});
+                    failed.message());
     }
 }
 

@@ -28,7 +28,8 @@ const std::map<std::string, std::string> expectedFiles{
     {"0", "tank_0.vtu"}, {"0.1", "tank_100.vtu"}, {"0.2", "tank_200.vtu"}, {"0.25", "tank_3.vtu"}};
 
 // Four time folders with different particle values in `format`; returns what was written.
-std::map<std::string, ParticleFields> writeTankCase(const test::TemporaryCase& tank, WriteFormat format)
+std::map<std::string, ParticleFields> writeTankCase(const test::TemporaryCase& tank,
+                                                    WriteFormat format)
 {
     std::map<std::string, ParticleFields> written;
     int seed = 0;
@@ -68,7 +69,8 @@ void checkNoTemporaries(const fs::path& folder)
 
 } // namespace
 
-TEST_CASE("binary time folders convert bit for bit, with indexes of the physical times", "[vtk][tool]")
+TEST_CASE("binary time folders convert bit for bit, with indexes of the physical times",
+          "[vtk][tool]")
 {
     test::TemporaryCase tank("tank");
     const auto written = writeTankCase(tank, WriteFormat::binary);
@@ -80,8 +82,9 @@ TEST_CASE("binary time folders convert bit for bit, with indexes of the physical
     CHECK_THAT(run.output, Catch::Contains("Time: 0.25\n    particles: 45 -> VTK/tank_3.vtu"));
 
     const fs::path vtk = tank.root() / "VTK";
-    CHECK(test::filesIn(vtk) == std::vector<std::string>{"tank.pvd", "tank.vtu.series", "tank_0.vtu",
-                                                          "tank_100.vtu", "tank_200.vtu", "tank_3.vtu"});
+    CHECK(test::filesIn(vtk) == std::vector<std::string>{"tank.pvd", "tank.vtu.series",
+                                                         "tank_0.vtu", "tank_100.vtu",
+                                                         "tank_200.vtu", "tank_3.vtu"});
     for (const auto& [name, particles] : written) {
         INFO("time " << name);
         const fs::path file = vtk / expectedFiles.at(name);
@@ -107,7 +110,8 @@ TEST_CASE("binary time folders convert bit for bit, with indexes of the physical
     CHECK_THAT(run.output, Catch::Contains("Series: VTK/tank.vtu.series, VTK/tank.pvd (4 times)"));
 }
 
-TEST_CASE("ascii time folders convert within their precision, and -ascii writes text", "[vtk][tool]")
+TEST_CASE("ascii time folders convert within their precision, and -ascii writes text",
+          "[vtk][tool]")
 {
     test::TemporaryCase tank("tank");
     const auto written = writeTankCase(tank, WriteFormat::ascii);
@@ -131,7 +135,8 @@ TEST_CASE("ascii time folders convert within their precision, and -ascii writes 
         CHECK_THAT(text, Catch::Contains("format=\"ascii\""));
         CHECK_THAT(text, !Catch::Contains("AppendedData"));
     }
-    CHECK(test::seriesEntries(vtk / "tank.vtu.series") == expectedListing({"0", "0.1", "0.2", "0.25"}));
+    CHECK(test::seriesEntries(vtk / "tank.vtu.series") ==
+          expectedListing({"0", "0.1", "0.2", "0.25"}));
 }
 
 TEST_CASE("-fields and -type select the arrays and the particles", "[vtk][tool]")
@@ -158,12 +163,14 @@ TEST_CASE("-fields and -type select the arrays and the particles", "[vtk][tool]"
 
     run = test::runMpsToVTK(tank.root(), "-time 0.1 -type solid");
     CHECK(run.exitCode == 1);
-    CHECK_THAT(run.output, Catch::Contains("FATAL ERROR") &&
-                               Catch::Contains("option -type: unknown particle type selection 'solid'; "
-                                               "expected one of: fluid wall all"));
+    CHECK_THAT(run.output,
+               Catch::Contains("FATAL ERROR") &&
+                   Catch::Contains("option -type: unknown particle type selection 'solid'; "
+                                   "expected one of: fluid wall all"));
 }
 
-TEST_CASE("re-running replaces its own files, keeps earlier entries and foreign files", "[vtk][tool]")
+TEST_CASE("re-running replaces its own files, keeps earlier entries and foreign files",
+          "[vtk][tool]")
 {
     test::TemporaryCase tank("tank");
     writeTankCase(tank, WriteFormat::binary);
@@ -183,7 +190,8 @@ TEST_CASE("re-running replaces its own files, keeps earlier entries and foreign 
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
     CHECK_THAT(run.output, !Catch::Contains("Time: 0.1\n"));
-    test::checkGridMatches(*test::readVtu(vtk / "tank_3.vtu"), changed, allFields, ParticleTypeFilter::all);
+    test::checkGridMatches(*test::readVtu(vtk / "tank_3.vtu"), changed, allFields,
+                           ParticleTypeFilter::all);
     CHECK(fs::last_write_time(vtk / "tank_100.vtu") == firstWrite);
 
     const auto listing = expectedListing({"0.1", "0.2", "0.25"});
@@ -192,13 +200,14 @@ TEST_CASE("re-running replaces its own files, keeps earlier entries and foreign 
 
     // Adding the zero time later slots it in first.
     REQUIRE(test::runMpsToVTK(tank.root(), "-time 0").exitCode == 0);
-    CHECK(test::seriesEntries(vtk / "tank.vtu.series") == expectedListing({"0", "0.1", "0.2", "0.25"}));
+    CHECK(test::seriesEntries(vtk / "tank.vtu.series") ==
+          expectedListing({"0", "0.1", "0.2", "0.25"}));
 
     CHECK(test::readText(vtk / "notes.txt") == "kept by hand\n");
     CHECK(test::readText(vtk / "other_1.vtu") == "not ours\n");
-    CHECK(test::filesIn(vtk) == std::vector<std::string>{"notes.txt", "other_1.vtu", "tank.pvd",
-                                                          "tank.vtu.series", "tank_0.vtu", "tank_100.vtu",
-                                                          "tank_200.vtu", "tank_3.vtu"});
+    CHECK(test::filesIn(vtk) ==
+          std::vector<std::string>{"notes.txt", "other_1.vtu", "tank.pvd", "tank.vtu.series",
+                                   "tank_0.vtu", "tank_100.vtu", "tank_200.vtu", "tank_3.vtu"});
 }
 
 TEST_CASE("an unknown -fields name fails naming the folder and the available fields", "[vtk][tool]")
@@ -217,12 +226,14 @@ TEST_CASE("an unknown -fields name fails naming the folder and the available fie
 
     const auto malformed = test::runMpsToVTK(tank.root(), "-fields '(p'");
     CHECK(malformed.exitCode == 1);
-    CHECK_THAT(malformed.output,
-               Catch::Contains("option -fields '(p': expected a list of field names such as '(p U)'"));
+    CHECK_THAT(
+        malformed.output,
+        Catch::Contains("option -fields '(p': expected a list of field names such as '(p U)'"));
     CHECK_FALSE(fs::exists(tank.root() / "VTK"));
 }
 
-TEST_CASE("no time folders, no match, and unreadable fields are fatal and leave no VTK file", "[vtk][tool]")
+TEST_CASE("no time folders, no match, and unreadable fields are fatal and leave no VTK file",
+          "[vtk][tool]")
 {
     test::TemporaryCase tank("tank");
     auto run = test::runMpsToVTK(tank.root());
@@ -244,25 +255,29 @@ TEST_CASE("no time folders, no match, and unreadable fields are fatal and leave 
     CHECK(run.exitCode == 1);
     CHECK_THAT(run.output, Catch::Contains("FATAL ERROR") && Catch::Contains(pressure.string()));
     const fs::path vtk = tank.root() / "VTK";
-    CHECK(test::filesIn(vtk) == std::vector<std::string>{"tank.pvd", "tank.vtu.series", "tank_0.vtu"});
+    CHECK(test::filesIn(vtk) ==
+          std::vector<std::string>{"tank.pvd", "tank.vtu.series", "tank_0.vtu"});
     checkNoTemporaries(vtk);
-    test::checkGridMatches(*test::readVtu(vtk / "tank_0.vtu"), readTimeFolder(tank.simulationCase(), "0"),
-                           allFields, ParticleTypeFilter::all);
+    test::checkGridMatches(*test::readVtu(vtk / "tank_0.vtu"),
+                           readTimeFolder(tank.simulationCase(), "0"), allFields,
+                           ParticleTypeFilter::all);
     CHECK(test::seriesEntries(vtk / "tank.vtu.series") == expectedListing({"0"}));
 }
 
-TEST_CASE("two folders converting to the same file are an error before anything is written", "[vtk][tool]")
+TEST_CASE("two folders converting to the same file are an error before anything is written",
+          "[vtk][tool]")
 {
     test::TemporaryCase tank("tank");
-    tank.writeTime("0", test::sampleParticles(5, 1), WriteFormat::binary);          // position 0
-    tank.writeTime("0.1", test::sampleParticles(5, 2), WriteFormat::binary, 2);     // index 2
-    tank.writeTime("0.2", test::sampleParticles(5, 3), WriteFormat::binary);        // position 2
+    tank.writeTime("0", test::sampleParticles(5, 1), WriteFormat::binary);      // position 0
+    tank.writeTime("0.1", test::sampleParticles(5, 2), WriteFormat::binary, 2); // index 2
+    tank.writeTime("0.2", test::sampleParticles(5, 3), WriteFormat::binary);    // position 2
 
     const auto run = test::runMpsToVTK(tank.root());
     INFO(run.output);
     CHECK(run.exitCode == 1);
-    CHECK_THAT(run.output, Catch::Contains("time folders 0.1 and 0.2 of case " + tank.root().string() +
-                                           " would both be converted to tank_2.vtu"));
+    CHECK_THAT(run.output,
+               Catch::Contains("time folders 0.1 and 0.2 of case " + tank.root().string() +
+                               " would both be converted to tank_2.vtu"));
     CHECK_FALSE(fs::exists(tank.root() / "VTK"));
 
     REQUIRE(test::runMpsToVTK(tank.root(), "-time 0:0.1").exitCode == 0);

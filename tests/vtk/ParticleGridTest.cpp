@@ -37,8 +37,9 @@ TEST_CASE("a field subset is converted in the requested order without duplicates
 
 TEST_CASE("the type filter keeps fluid, or wall and dummy, particles", "[vtk][grid]")
 {
-    const auto particles = test::sampleParticles(30, 3);  // types 0, 1, 2 in turn
-    for (auto filter : {ParticleTypeFilter::fluid, ParticleTypeFilter::wall, ParticleTypeFilter::all}) {
+    const auto particles = test::sampleParticles(30, 3); // types 0, 1, 2 in turn
+    for (auto filter :
+         {ParticleTypeFilter::fluid, ParticleTypeFilter::wall, ParticleTypeFilter::all}) {
         INFO("filter " << particleTypeFilterName(filter));
         ParticleGridOptions options;
         options.types = filter;
@@ -61,7 +62,8 @@ TEST_CASE("type filter names", "[vtk][grid]")
     CHECK_THROWS_WITH(parseParticleTypeFilter("dummy"),
                       "unknown particle type selection 'dummy'; expected one of: fluid wall all");
     CHECK(keepsParticleType(ParticleTypeFilter::wall, static_cast<label>(ParticleType::dummy)));
-    CHECK_FALSE(keepsParticleType(ParticleTypeFilter::fluid, static_cast<label>(ParticleType::dummy)));
+    CHECK_FALSE(
+        keepsParticleType(ParticleTypeFilter::fluid, static_cast<label>(ParticleType::dummy)));
 }
 
 TEST_CASE("an unknown field is an error naming the origin and the available fields", "[vtk][grid]")

@@ -46,13 +46,13 @@ TEST_CASE("entries stay sorted by time; same file or same time replaces", "[vtk]
     index.insert("tank_2.vtu", 0.2);
     index.insert("tank_0.vtu", 0.0);
     index.insert("tank_1.vtu", 0.1);
-    CHECK(listed(index) == test::ListedTimes{
-                               {"tank_0.vtu", 0.0}, {"tank_1.vtu", 0.1}, {"tank_2.vtu", 0.2}});
+    CHECK(listed(index) ==
+          test::ListedTimes{{"tank_0.vtu", 0.0}, {"tank_1.vtu", 0.1}, {"tank_2.vtu", 0.2}});
 
-    index.insert("tank_2.vtu", 0.3);   // same file, new time
-    index.insert("tank_10.vtu", 0.1);  // same time, new file
-    CHECK(listed(index) == test::ListedTimes{
-                               {"tank_0.vtu", 0.0}, {"tank_10.vtu", 0.1}, {"tank_2.vtu", 0.3}});
+    index.insert("tank_2.vtu", 0.3);  // same file, new time
+    index.insert("tank_10.vtu", 0.1); // same time, new file
+    CHECK(listed(index) ==
+          test::ListedTimes{{"tank_0.vtu", 0.0}, {"tank_10.vtu", 0.1}, {"tank_2.vtu", 0.3}});
 }
 
 TEST_CASE("both indexes are written, parse as JSON and XML, and read back exactly", "[vtk][series]")
@@ -70,12 +70,14 @@ TEST_CASE("both indexes are written, parse as JSON and XML, and read back exactl
 
     CHECK(test::seriesEntries(index.seriesFile()) == listed(index));
     CHECK(test::pvdEntries(index.pvdFile()) == listed(index));
-    CHECK(listed(index) == test::ListedTimes{{"tank_0.vtu", 0.0}, {"tank_1.vtu", 1e-05},
-                                             {"tank_3.vtu", 0.1}, {"tank_2.vtu", 1.0 / 3.0}});
+    CHECK(listed(index) == test::ListedTimes{{"tank_0.vtu", 0.0},
+                                             {"tank_1.vtu", 1e-05},
+                                             {"tank_3.vtu", 0.1},
+                                             {"tank_2.vtu", 1.0 / 3.0}});
 
     CHECK(listed(TimeSeriesIndex::read(folder, "tank")) == listed(index));
     fs::remove(index.seriesFile());
-    CHECK(listed(TimeSeriesIndex::read(folder, "tank")) == listed(index));  // from the .pvd
+    CHECK(listed(TimeSeriesIndex::read(folder, "tank")) == listed(index)); // from the .pvd
 }
 
 TEST_CASE("entries whose file is gone are dropped", "[vtk][series]")
@@ -90,8 +92,7 @@ TEST_CASE("entries whose file is gone are dropped", "[vtk][series]")
     index.insert("tank_1.vtu", 0.1);
     index.insert("tank_2.vtu", 0.2);
     index.removeMissing();
-    CHECK(listed(index) == test::ListedTimes{{"tank_0.vtu", 0.0},
-                                                                        {"tank_2.vtu", 0.2}});
+    CHECK(listed(index) == test::ListedTimes{{"tank_0.vtu", 0.0}, {"tank_2.vtu", 0.2}});
 }
 
 TEST_CASE("an unreadable index is an error naming it", "[vtk][series]")
@@ -104,7 +105,8 @@ TEST_CASE("an unreadable index is an error naming it", "[vtk][series]")
                       Catch::Contains((folder / "tank.vtu.series").string()) &&
                           Catch::Contains("expected ParaView's JSON file series"));
 
-    std::ofstream(folder / "tank.vtu.series") << "{ \"files\" : [ { \"name\" : \"a.vtu\", \"time\" : \"soon\" } ] }";
+    std::ofstream(folder / "tank.vtu.series")
+        << "{ \"files\" : [ { \"name\" : \"a.vtu\", \"time\" : \"soon\" } ] }";
     CHECK_THROWS_WITH(TimeSeriesIndex::read(folder, "tank"),
                       Catch::Contains("bad time 'soon'") && Catch::Contains("expected a number"));
 }

@@ -31,7 +31,7 @@ ParticleFields sampleParticles(std::size_t count, int seed)
         particles.position()[i] = Vector(s / 3.0, std::sqrt(2.0) * s, 0.0);
         particles.U()[i] = Vector(std::sin(s), -std::cos(s) / 7.0, 0.0);
         particles.p()[i] = 1000.0 * std::exp(-s / 11.0) + seed;
-        particles.type()[i] = static_cast<label>(i % 3);  // fluid, wall, dummy in turn
+        particles.type()[i] = static_cast<label>(i % 3); // fluid, wall, dummy in turn
         nd[i] = 6.5397 + s / 13.0;
         surface[i] = static_cast<label>(i * 7 + static_cast<std::size_t>(seed)) % 5 - 2;
     }
@@ -104,7 +104,8 @@ ListedTimes seriesEntries(const std::filesystem::path& seriesFile)
     REQUIRE(series.get<std::string>("file-series-version") == "1.0");
     ListedTimes listed;
     for (const auto& [key, item] : series.get_child("files")) {
-        listed.emplace_back(item.get<std::string>("name"), std::stod(item.get<std::string>("time")));
+        listed.emplace_back(item.get<std::string>("name"),
+                            std::stod(item.get<std::string>("time")));
     }
     return listed;
 }
@@ -202,15 +203,15 @@ void checkGridMatches(vtkUnstructuredGrid& grid, const ParticleFields& particles
                     REQUIRE(array->GetDataType() != VTK_DOUBLE);
                     REQUIRE(array->GetDataType() != VTK_FLOAT);
                     for (std::size_t k = 0; k < kept.size(); ++k) {
-                        CHECK(static_cast<label>(array->GetComponent(static_cast<vtkIdType>(k), 0)) ==
-                              values[kept[k]]);
+                        CHECK(static_cast<label>(array->GetComponent(static_cast<vtkIdType>(k),
+                                                                     0)) == values[kept[k]]);
                     }
                 } else {
                     REQUIRE(array->GetNumberOfComponents() == 1);
                     REQUIRE(array->GetDataType() == VTK_DOUBLE);
                     for (std::size_t k = 0; k < kept.size(); ++k) {
-                        checkClose(array->GetComponent(static_cast<vtkIdType>(k), 0), values[kept[k]],
-                                   relativeTolerance);
+                        checkClose(array->GetComponent(static_cast<vtkIdType>(k), 0),
+                                   values[kept[k]], relativeTolerance);
                     }
                 }
             },

@@ -34,8 +34,8 @@ public:
     Case simulationCase() const { return Case(root_); }
 
     // Writes time folder `timeName`; `index` < 0 writes no uniform/time.
-    void writeTime(const std::string& timeName, const ParticleFields& particles,
-                   WriteFormat format, label index = -1) const;
+    void writeTime(const std::string& timeName, const ParticleFields& particles, WriteFormat format,
+                   label index = -1) const;
 
 private:
     std::filesystem::path base_;
@@ -44,7 +44,7 @@ private:
 
 struct ToolRun {
     int exitCode = -1;
-    std::string output;  // stdout and stderr together
+    std::string output; // stdout and stderr together
 };
 
 // Runs MPS_BINARY_DIR/mpsToVTK -case <root> <arguments>.

@@ -35,8 +35,8 @@ std::vector<std::string> parseFieldList(const std::string& text)
         return mps::Dictionary::parse("fields " + list + ";", "-fields")
             .get<std::vector<std::string>>("fields");
     } catch (const mps::Error& bad) {
-        throw mps::Error("option -fields '" + text + "': expected a list of field names such as "
-                         "'(p U)': " + bad.message());
+        throw mps::Error("option -fields '" + text +
+                         "': expected a list of field names such as '(p U)': " + bad.message());
     }
 }
 
@@ -44,7 +44,8 @@ std::vector<std::string> parseFieldList(const std::string& text)
 
 int main(int argc, char* argv[])
 {
-    mps::Application app("mpsToVTK", "Converts time folders to VTK XML files (.vtu, .vtu.series, .pvd)");
+    mps::Application app("mpsToVTK",
+                         "Converts time folders to VTK XML files (.vtu, .vtu.series, .pvd)");
     app.addTimeSelection();
     namespace po = boost::program_options;
     app.options().add_options()
