@@ -1,6 +1,7 @@
 #include "post/PostFunction.hpp"
 
 #include "post/Probes.hpp"
+#include "post/SampleFile.hpp"
 #include "post/SurgeFrontFunction.hpp"
 #include "post/WaveGauges.hpp"
 
@@ -149,11 +150,30 @@ std::vector<std::unique_ptr<PostFunction>> newPostFunctions(const Dictionary& fu
     return result;
 }
 
+void checkLocations(const Dictionary& dict, const std::string& keyword, const std::string& word,
+                    const std::vector<Vector>& locations, const Lattice& lattice)
+{
+    if (locations.empty()) {
+        throw dict.error(keyword, "expected at least one location");
+    }
+    Box enlarged = lattice.bounds;
+    enlarged.min.array() -= lattice.l0;
+    enlarged.max.array() += lattice.l0;
+    for (std::size_t i = 0; i < locations.size(); ++i) {
+        if (!enlarged.contains(locations[i], lattice.dimension)) {
+            throw dict.error(keyword, word + " " + std::to_string(i) + " " + formatValue(locations[i], 6) +
+                                          " is outside the domain " + formatValue(lattice.bounds.min, 6) +
+                                          " - " + formatValue(lattice.bounds.max, 6) +
+                                          " of constant/lattice (enlarged by l0)");
+        }
+    }
+}
+
 PostContext makePostContext(const Case& simulationCase, const std::string& startTimeName)
 {
     PostContext context;
     context.caseRoot = simulationCase.root();
-    context.lattice = LatticeInfo::read(simulationCase);
+    context.lattice = Lattice::read(simulationCase);
     context.startTimeName = startTimeName;
     const Dictionary control = simulationCase.readSystem("controlDict");
     context.writePrecision = control.getOrDefault<int>("writePrecision", 6);

@@ -24,7 +24,7 @@
 #include "core/Case.hpp"
 #include "core/Dictionary.hpp"
 #include "core/ParticleFields.hpp"
-#include "post/LatticeInfo.hpp"
+#include "mps/Lattice.hpp"
 
 #include <functional>
 #include <memory>
@@ -36,7 +36,7 @@ namespace mps {
 // What every post function needs besides its dictionary.
 struct PostContext {
     std::filesystem::path caseRoot;
-    LatticeInfo lattice;
+    Lattice lattice;            // constant/lattice
     std::string startTimeName;  // the output folder postProcessing/<name>/<startTimeName>
     int writePrecision = 6;     // controlDict's writePrecision, as OpenFOAM's probes use it
 
@@ -102,6 +102,12 @@ std::unique_ptr<PostFunction> newPostFunction(const std::string& name, const Dic
 std::vector<std::unique_ptr<PostFunction>> newPostFunctions(const Dictionary& functions,
                                                             const PostContext& context,
                                                             bool skipOtherTypes = false);
+
+// Sampling locations must lie within the lattice bounds enlarged by one l0 (so sensors on
+// a wall's particle layer are inside); the first one outside is an Error at `keyword`,
+// naming it (`word` i, e.g. "probe 1") and the bounds.
+void checkLocations(const Dictionary& dict, const std::string& keyword, const std::string& word,
+                    const std::vector<Vector>& locations, const Lattice& lattice);
 
 // The context of a case: its lattice, controlDict's writePrecision, the given start time.
 PostContext makePostContext(const Case& simulationCase, const std::string& startTimeName);

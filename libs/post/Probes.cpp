@@ -13,7 +13,7 @@ std::vector<std::string> probeKeywords()
     return keywords;
 }
 
-PointSamplerSettings readSettings(const Dictionary& dict, const LatticeInfo& lattice)
+PointSamplerSettings readSettings(const Dictionary& dict, const Lattice& lattice)
 {
     PointSamplerSettings settings;
     settings.dimension = lattice.dimension;
@@ -43,21 +43,10 @@ std::vector<std::string> readFieldNames(const Dictionary& dict)
     return fields;
 }
 
-std::vector<Vector> readLocations(const Dictionary& dict, const LatticeInfo& lattice)
+std::vector<Vector> readLocations(const Dictionary& dict, const Lattice& lattice)
 {
     auto locations = dict.get<std::vector<Vector>>("probeLocations");
-    if (locations.empty()) {
-        throw dict.error("probeLocations", "expected at least one location");
-    }
-    for (std::size_t i = 0; i < locations.size(); ++i) {
-        if (!lattice.contains(locations[i], lattice.l0)) {
-            throw dict.error("probeLocations",
-                             "probe " + std::to_string(i) + " " + formatValue(locations[i], 6) +
-                                 " is outside the domain " + formatValue(lattice.boundsMin, 6) +
-                                 " - " + formatValue(lattice.boundsMax, 6) +
-                                 " of constant/lattice (enlarged by l0)");
-        }
-    }
+    checkLocations(dict, "probeLocations", "probe", locations, lattice);
     return locations;
 }
 

@@ -13,7 +13,7 @@ scalar positiveInL0(const Dictionary& dict, const char* keyword, scalar defaultV
     return value * l0;
 }
 
-WaveGaugeSettings readSettings(const Dictionary& dict, const LatticeInfo& lattice)
+WaveGaugeSettings readSettings(const Dictionary& dict, const Lattice& lattice)
 {
     auto keywords = PostFunction::commonKeywords();
     keywords.insert(keywords.end(),
@@ -35,21 +35,10 @@ WaveGaugeSettings readSettings(const Dictionary& dict, const LatticeInfo& lattic
     return settings;
 }
 
-std::vector<Vector> readLocations(const Dictionary& dict, const LatticeInfo& lattice)
+std::vector<Vector> readLocations(const Dictionary& dict, const Lattice& lattice)
 {
     auto locations = dict.get<std::vector<Vector>>("locations");
-    if (locations.empty()) {
-        throw dict.error("locations", "expected at least one gauge location");
-    }
-    for (std::size_t i = 0; i < locations.size(); ++i) {
-        if (!lattice.contains(locations[i], lattice.l0)) {
-            throw dict.error("locations",
-                             "gauge " + std::to_string(i) + " " + formatValue(locations[i], 6) +
-                                 " is outside the domain " + formatValue(lattice.boundsMin, 6) +
-                                 " - " + formatValue(lattice.boundsMax, 6) +
-                                 " of constant/lattice (enlarged by l0)");
-        }
-    }
+    checkLocations(dict, "locations", "gauge", locations, lattice);
     return locations;
 }
 

@@ -17,8 +17,7 @@ PostContext contextFor(const std::filesystem::path& root, const std::string& sta
     context.caseRoot = root;
     context.lattice.dimension = 2;
     context.lattice.l0 = l0;
-    context.lattice.boundsMin = Vector(-0.03, -0.03, 0);
-    context.lattice.boundsMax = Vector(0.43, 0.6, 0);
+    context.lattice.bounds = {Vector(-0.03, -0.03, 0), Vector(0.43, 0.6, 0)};
     context.startTimeName = startTime;
     context.writePrecision = 6;
     return context;

@@ -147,9 +147,9 @@ TEST_CASE("mpsFreeSurface marks the surface, writes its outline and the surge fr
 
     // The field is in the time folder, next to the others and uniform/time.
     const auto particles = readTimeFolder(simulationCase, "0");
-    REQUIRE(particles.has("freeSurface"));
+    REQUIRE(particles.has("freeSurface_coveredCircle"));
     CHECK(readUniformTime(simulationCase, "0").get<scalar>("value") == 0);
-    const auto& flags = particles.get<label>("freeSurface");
+    const auto& flags = particles.get<label>("freeSurface_coveredCircle");
     std::size_t surface = 0;
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const Vector& x = particles.position()[i];

@@ -72,7 +72,9 @@ TEST_CASE("Wave gauge files use the probes layout with Gauge lines", "[post][gau
     const auto root = test::freshFolder("gauges");
     PostContext context;
     context.caseRoot = root;
-    context.lattice = {2, l0, Vector(-0.03, -0.03, 0), Vector(0.43, 0.3, 0)};
+    context.lattice.dimension = 2;
+    context.lattice.l0 = l0;
+    context.lattice.bounds = {Vector(-0.03, -0.03, 0), Vector(0.43, 0.3, 0)};
     context.startTimeName = "0";
     WaveGauges function("gauges", Dictionary::parse("type waveGauges; locations ((0.105 0 0) (0.2 0 0));", "gauges"),
                         context);

@@ -5,9 +5,11 @@
 //     For each selected time folder:
 //     - marks the free-surface particles with the solver's detection (numberDensity or
 //       coveredCircle, settings from system/mpsSchemes; -method overrides the choice) and
-//       writes them as the label field `freeSurface` (1 on the surface, 0 elsewhere) into
-//       the time folder, rewritten atomically with all its fields and uniform/time, in
-//       controlDict's writeFormat, so mpsToVTK shows it;
+//       writes them as the label field `freeSurface_<method>` (1 on the surface, 0
+//       elsewhere) into the time folder, rewritten atomically with all its fields and
+//       uniform/time, in controlDict's writeFormat, so mpsToVTK shows it. The name keeps
+//       the solver's own `freeSurface` field (flags of the predicted positions) intact and
+//       lets both methods be compared side by side;
 //     - writes the surface as an ordered outline (post/SurfaceOutline.hpp) to
 //       postProcessing/freeSurface/<time>/outline.csv and outline.vtp (points in 3D);
 //     - appends the surge front and the column height at the left wall
@@ -22,9 +24,9 @@
 #include "core/ControlDict.hpp"
 #include "core/TimeFolder.hpp"
 #include "core/TimeSelection.hpp"
+#include "mps/Lattice.hpp"
 #include "mps/MpsSchemes.hpp"
 #include "post/FreeSurfaceMarker.hpp"
-#include "post/LatticeInfo.hpp"
 #include "post/SurfaceOutline.hpp"
 #include "post/SurgeFront.hpp"
 #include "post/SurgeFrontFunction.hpp"
@@ -68,7 +70,7 @@ int main(int argc, char* argv[])
 
     return app.run(argc, argv, [](const mps::Arguments& args) {
         const mps::Case& simulationCase = args.simulationCase();
-        const auto lattice = mps::LatticeInfo::read(simulationCase);
+        const auto lattice = mps::Lattice::read(simulationCase);
         const auto schemes = readSchemes(args, simulationCase);
         const auto control = mps::ControlDict::read(simulationCase);
         const mps::TimeFolderWriteOptions writeOptions{control.writeFormat, control.writePrecision};
@@ -82,7 +84,9 @@ int main(int argc, char* argv[])
             throw mps::Error("no time folder of case " + simulationCase.root().string() +
                              " matches the time selection");
         }
-        mps::logInfo("Free surface by " + std::string(mps::name(schemes.freeSurface.scheme)));
+        const std::string method = mps::name(schemes.freeSurface.scheme);
+        const std::string fieldName = "freeSurface_" + method;
+        mps::logInfo("Free surface by " + method + ", written as the field " + fieldName);
 
         const auto output = simulationCase.postProcessing() / "freeSurface";
         auto frontFile = mps::newSurgeFrontFile(output / selected.front().name / "surgeFront",
@@ -100,7 +104,7 @@ int main(int argc, char* argv[])
             for (const auto flag : flags) {
                 surfaceCount += flag;
             }
-            particles.insert("freeSurface", std::move(marks));
+            particles.insert(fieldName, std::move(marks));
             mps::writeTimeFolder(simulationCase, time.name, particles, uniform, writeOptions);
 
             const auto outline = mps::orderSurface(particles, flags, lattice.dimension, 2.1 * lattice.l0);
