@@ -1,0 +1,2 @@
+b 2;
+#include "a"
