@@ -16,6 +16,9 @@ struct SourcePosition {
     std::string str() const;
 };
 
+// what() is "<file>:<line>: <message>", "<file>: <message>" or just the message, as much
+// of the position as is known; message() and where() give the parts (Application prints
+// them as `--> FATAL ERROR`).
 class Error : public std::runtime_error {
 public:
     explicit Error(const std::string& message, SourcePosition where = {});

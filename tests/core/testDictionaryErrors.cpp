@@ -366,3 +366,14 @@ TEST_CASE("closestSpelling finds typos, not unrelated words", "[dictionary][spel
     CHECK(closestSpelling("", keywords).empty());
     CHECK(closestSpelling("endTime", {}).empty());
 }
+
+TEST_CASE("Error puts as much of the position in front of the message as is known", "[error]")
+{
+    const Error positioned("bad", SourcePosition{"system/controlDict", 12});
+    CHECK(std::string(positioned.what()) == "system/controlDict:12: bad");
+    CHECK(positioned.message() == "bad");
+    CHECK(positioned.where().str() == "system/controlDict:12");
+    CHECK(std::string(Error("bad", SourcePosition{"0/p", 0}).what()) == "0/p: bad");
+    CHECK(std::string(Error("bad").what()) == "bad");
+    CHECK(SourcePosition{"", 3}.str().empty());
+}
