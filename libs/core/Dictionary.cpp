@@ -189,13 +189,13 @@ bool Dictionary::remove(std::string_view keyword)
 
 Dictionary& Dictionary::setDict(const std::string& keyword)
 {
-    const auto it = std::find_if(entries_.begin(), entries_.end(),
-                                 [&](const Entry& e) { return e.keyword() == keyword; });
-    if (it != entries_.end() && it->isDict()) {
-        return it->dict();
+    const auto sameKeyword = [&](const Entry& e) { return e.keyword() == keyword; };
+    auto it = std::find_if(entries_.begin(), entries_.end(), sameKeyword);
+    if (it == entries_.end() || !it->isDict()) {
+        add(Entry(keyword, Dictionary(childName(keyword)), where_));
+        it = std::find_if(entries_.begin(), entries_.end(), sameKeyword);
     }
-    add(Entry(keyword, Dictionary(childName(keyword)), where_));
-    return const_cast<Dictionary&>(*findDict(keyword));
+    return it->dict();
 }
 
 } // namespace mps

@@ -63,7 +63,7 @@ std::string readText(const fs::path& file, const SourcePosition& requestedAt, co
 void merge(Dictionary& into, Entry entry)
 {
     if (entry.isDict() && into.isDict(entry.keyword())) {
-        Dictionary& existing = const_cast<Dictionary&>(into.subDict(entry.keyword()));
+        Dictionary& existing = into.setDict(entry.keyword());
         for (const auto& child : entry.dict().entries()) {
             merge(existing, child);
         }
