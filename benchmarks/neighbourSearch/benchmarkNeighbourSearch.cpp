@@ -11,7 +11,8 @@
 //     0.1 l0 per step (a Courant number of 0.1), the walls stay, so the skin rule rebuilds
 //     the Verlet lists about every sixth step. Each strategy gets the particles in its own
 //     cellOrder(), as a solver would; one set is also run in random order to show what the
-//     ordering gains.
+//     ordering gains. The strategies being compared take turns step by step, so that they
+//     share whatever load the (shared) machine has.
 //
 //     Printed per phase and call (see PhaseCost for how, the machine being shared): cell
 //     build, Verlet list generation, neighbour list (refined or direct). "paper step" counts a step
@@ -30,6 +31,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -147,72 +149,115 @@ private:
     double fastestWall_ = 0;
 };
 
-Measurement measure(const std::string& strategy, const ParticleSet& set, bool randomOrder, int threads,
-                    double budgetSeconds)
-{
-    mps::NeighbourSearchSettings settings;
-    settings.dimension = 2;
-    settings.l0 = set.l0;
-    settings.radius = 4 * set.l0;
-    settings.skin = set.l0;
-    auto search = mps::NeighbourSearch::New(strategy, settings);
+// One strategy on its own copy of a particle set, stepped with the emulated motion.
+class Run {
+public:
+    Run(const std::string& strategy, const ParticleSet& set, bool randomOrder, int threads)
+        : cell_(threads == 1), verlet_(threads == 1), list_(threads == 1)
+    {
+        mps::NeighbourSearchSettings settings;
+        settings.dimension = 2;
+        settings.l0 = set.l0;
+        settings.radius = 4 * set.l0;
+        settings.skin = set.l0;
+        search_ = mps::NeighbourSearch::New(strategy, settings);
 
-    std::mt19937 random(42);
-    std::vector<Vector> positions = set.positions;
-    std::vector<Vector> velocity(positions.size(), Vector::Zero());  // displacement per step
-    std::uniform_real_distribution<scalar> angle(0, 6.283185307179586);
-    std::uniform_real_distribution<scalar> unit(0, 1);
-    for (std::size_t i = 0; i < set.fluidCount; ++i) {
-        const scalar speed = 0.1 * set.l0 * unit(random);
-        const scalar a = angle(random);
-        velocity[i] = Vector(speed * std::cos(a), speed * std::sin(a), 0);
-    }
-    std::vector<std::size_t> order(positions.size());
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        order[k] = k;
-    }
-    if (randomOrder) {
-        std::shuffle(order.begin(), order.end(), random);
-    } else {
-        order = search->cellOrder(positions);
-    }
-    positions = permuted(positions, order);
-    velocity = permuted(velocity, order);
-
-    PhaseCost cell(threads == 1);
-    PhaseCost verlet(threads == 1);
-    PhaseCost list(threads == 1);
-    const auto update = [&] {
-        const mps::NeighbourSearchStatistics before = search->statistics();
-        search->update(positions);
-        const mps::NeighbourSearchStatistics& after = search->statistics();
-        cell.see(before.cellBuild, after.cellBuild);
-        verlet.see(before.verletBuild, after.verletBuild);
-        list.see(before.listBuild, after.listBuild);
-        for (std::size_t i = 0; i < positions.size(); ++i) {
-            positions[i] += 0.5 * velocity[i];
+        std::mt19937 random(42);
+        positions_ = set.positions;
+        velocity_.assign(positions_.size(), Vector::Zero());  // displacement per step
+        std::uniform_real_distribution<scalar> angle(0, 6.283185307179586);
+        std::uniform_real_distribution<scalar> unit(0, 1);
+        for (std::size_t i = 0; i < set.fluidCount; ++i) {
+            const scalar speed = 0.1 * set.l0 * unit(random);
+            const scalar a = angle(random);
+            velocity_[i] = Vector(speed * std::cos(a), speed * std::sin(a), 0);
         }
-    };
-    // The first build (and allocations) is not timed.
-    search->update(positions);
-    const auto start = std::chrono::steady_clock::now();
-    Measurement m;
-    // At least two skin periods, so the rebuild rate is seen, and at least the budget.
-    double elapsed = 0;
-    while (m.steps < 12 || elapsed < budgetSeconds) {
-        update();
-        update();
-        ++m.steps;
-        elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::vector<std::size_t> order(positions_.size());
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            order[k] = k;
+        }
+        if (randomOrder) {
+            std::shuffle(order.begin(), order.end(), random);
+        } else {
+            order = search_->cellOrder(positions_);
+        }
+        positions_ = permuted(positions_, order);
+        velocity_ = permuted(velocity_, order);
+        search_->update(positions_);  // the first build (and allocations) is not timed
     }
-    const auto rate = [&](const PhaseCost& phase) { return double(phase.calls()) / double(m.steps); };
-    m.cellSeconds = cell.perCall();
-    m.verletSeconds = verlet.perCall();
-    m.listSeconds = list.perCall();
-    m.cellPerStep = rate(cell);
-    m.verletPerStep = rate(verlet);
-    m.listPerStep = rate(list);
-    return m;
+
+    // Two updates, before and after the prediction, half the motion after each.
+    void step()
+    {
+        for (int half = 0; half < 2; ++half) {
+            const mps::NeighbourSearchStatistics before = search_->statistics();
+            search_->update(positions_);
+            const mps::NeighbourSearchStatistics& after = search_->statistics();
+            cell_.see(before.cellBuild, after.cellBuild);
+            verlet_.see(before.verletBuild, after.verletBuild);
+            list_.see(before.listBuild, after.listBuild);
+            for (std::size_t i = 0; i < positions_.size(); ++i) {
+                positions_[i] += 0.5 * velocity_[i];
+            }
+        }
+        ++steps_;
+    }
+
+    Measurement result() const
+    {
+        const auto rate = [&](const PhaseCost& phase) { return double(phase.calls()) / double(steps_); };
+        Measurement m;
+        m.steps = steps_;
+        m.cellSeconds = cell_.perCall();
+        m.verletSeconds = verlet_.perCall();
+        m.listSeconds = list_.perCall();
+        m.cellPerStep = rate(cell_);
+        m.verletPerStep = rate(verlet_);
+        m.listPerStep = rate(list_);
+        return m;
+    }
+
+private:
+    std::unique_ptr<mps::NeighbourSearch> search_;
+    std::vector<Vector> positions_;
+    std::vector<Vector> velocity_;
+    PhaseCost cell_;
+    PhaseCost verlet_;
+    PhaseCost list_;
+    std::size_t steps_ = 0;
+};
+
+struct Configuration {
+    std::string strategy;
+    bool randomOrder = false;
+};
+
+// The strategies take turns step by step, so that they share whatever load the machine has;
+// at least two skin periods (12 steps) each, and at least the budget per strategy.
+std::vector<Measurement> measure(const std::vector<Configuration>& configurations, const ParticleSet& set,
+                                 int threads, double budgetSeconds)
+{
+    std::vector<Run> runs;
+    runs.reserve(configurations.size());
+    for (const Configuration& configuration : configurations) {
+        runs.emplace_back(configuration.strategy, set, configuration.randomOrder, threads);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const double budget = budgetSeconds * double(runs.size());
+    for (std::size_t round = 0;; ++round) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (round >= 12 && elapsed >= budget) {
+            break;
+        }
+        for (Run& run : runs) {
+            run.step();
+        }
+    }
+    std::vector<Measurement> results;
+    for (const Run& run : runs) {
+        results.push_back(run.result());
+    }
+    return results;
 }
 
 void setThreads(int threads)
@@ -286,8 +331,10 @@ int main(int argc, char* argv[])
             for (const int threads : threadCounts) {
                 setThreads(threads);
                 Row row{set.positions.size(), threads, {}};
+                const std::vector<Measurement> measured = measure(
+                    {{strategies[0], false}, {strategies[1], false}, {strategies[2], false}}, set, threads, seconds);
                 for (std::size_t s = 0; s < strategies.size(); ++s) {
-                    const Measurement& m = row.m[s] = measure(strategies[s], set, false, threads, seconds);
+                    const Measurement& m = row.m[s] = measured[s];
                     const bool direct = strategies[s] == "smallCellDirect";
                     std::printf("%9zu %8.6f %3d %-16s %8.3f %8.3f %8.3f %10.3f %10.3f %8.1f %8.1f\n",
                                 set.positions.size(), set.l0, threads, strategies[s].c_str(), ms(m.cellSeconds),
@@ -322,8 +369,9 @@ int main(int argc, char* argv[])
                         set.positions.size());
             std::printf("%-16s %10s %10s %8s\n", "strategy", "random", "cellOrder", "ratio");
             for (const std::string& strategy : strategies) {
-                const double shuffled = measure(strategy, set, true, 1, seconds).skinStep();
-                const double ordered = measure(strategy, set, false, 1, seconds).skinStep();
+                const std::vector<Measurement> measured = measure({{strategy, true}, {strategy, false}}, set, 1, seconds);
+                const double shuffled = measured[0].skinStep();
+                const double ordered = measured[1].skinStep();
                 std::printf("%-16s %10.3f %10.3f %8.2f\n", strategy.c_str(), ms(shuffled), ms(ordered),
                             shuffled / ordered);
             }

@@ -103,7 +103,8 @@ void CellGrid::build(std::span<const Vector> positions, int dimension, scalar ce
     for (int c = 0; c < dimension; ++c) {
         origin[c] = lower[c] - (reach_ + 1) * cellSize;
     }
-    std::vector<std::int64_t> keys(n);
+    std::vector<std::int64_t>& keys = keys_;
+    keys.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         std::int64_t key = 0;
         for (int c = dimension - 1; c >= 0; --c) {

@@ -125,6 +125,7 @@ private:
     std::int64_t maxOffset_ = 0;
     bool dense_ = true;
 
+    std::vector<std::int64_t> keys_;  // per particle, kept to reuse its memory
     std::vector<std::uint32_t> order_;
     std::vector<std::int64_t> sortedKeys_;
     // Dense: cellStart_[k] is the first sorted particle of cell k, cellStart_[cellCount_] = n.

@@ -30,6 +30,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -147,6 +148,12 @@ void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, co
     });
 }
 
+// What a Verlet list stores beside each partner: nothing.
+struct NoValue {};
+
+// Value: what each entry carries beside its partner (a distance, or NoValue), kept in the
+// pair buffers only when it is not empty.
+template <class Value>
 class SymmetricRowBuilder {
 public:
     // Assembles rows from pairs found once. forEachUpper(s, emit) calls emit(b, r2) for
@@ -173,16 +180,20 @@ public:
             own.begin = begin;
             own.end = end > begin ? std::max(end, reachEnd(end - 1)) : begin;
             own.lower.assign(own.end - own.begin, 0);
-            own.pairs.clear();
+            own.partners.clear();
+            own.values.clear();
 
             // Find the pairs once, keep them, and count the entries of both rows.
             for (std::size_t s = begin; s < end; ++s) {
-                const std::size_t before = own.pairs.size();
+                const std::size_t before = own.partners.size();
                 forEachUpper(s, [&](std::size_t b, scalar r2) {
-                    own.pairs.push_back({static_cast<std::uint32_t>(b), r2});
+                    own.partners.push_back(static_cast<std::uint32_t>(b));
+                    if constexpr (!std::is_empty_v<Value>) {
+                        own.values.push_back(valueOf(r2));
+                    }
                     ++own.lower[b - own.begin];
                 });
-                upperCount_[s] = static_cast<std::uint32_t>(own.pairs.size() - before);
+                upperCount_[s] = static_cast<std::uint32_t>(own.partners.size() - before);
             }
 #pragma omp barrier
             for (std::size_t s = begin; s < end; ++s) {
@@ -215,67 +226,70 @@ public:
                 upperCursor_[s] = place;
             }
 #pragma omp barrier
-            const Pair* pair = own.pairs.data();
+            std::size_t k = 0;
             for (std::size_t s = begin; s < end; ++s) {
                 std::size_t above = upperCursor_[s];
-                for (std::uint32_t k = 0; k < upperCount_[s]; ++k, ++pair) {
-                    const auto value = valueOf(pair->r2);
-                    write(above++, pair->b, value);
-                    write(own.lower[pair->b - own.begin]++, s, value);
+                for (const std::size_t kEnd = k + upperCount_[s]; k < kEnd; ++k) {
+                    const std::uint32_t b = own.partners[k];
+                    Value value{};
+                    if constexpr (!std::is_empty_v<Value>) {
+                        value = own.values[k];
+                    }
+                    write(above++, b, value);
+                    write(own.lower[b - own.begin]++, s, value);
                 }
             }
         }
     }
 
-    // The neighbour list, rows in the caller's particle order.
-    template <class ForEachUpper, class ReachEnd>
-    void buildList(NeighbourList& list, std::span<const std::uint32_t> order,
-                   const ForEachUpper& forEachUpper, const ReachEnd& reachEnd)
-    {
-        build(
-            order.size(), list.offsets, forEachUpper, reachEnd, [&](std::size_t s) { return order[s]; },
-            [&](std::size_t total) {
-                list.indices.resize(total);
-                list.distances.resize(total);
-            },
-            [](scalar r2) { return std::sqrt(r2); },
-            [&](std::size_t place, std::size_t partner, scalar r) {
-                list.indices[place] = order[partner];
-                list.distances[place] = r;
-            });
-    }
-
-    // A full Verlet list, rows and entries in sorted indices.
-    template <class ForEachUpper, class ReachEnd>
-    void buildCandidates(std::size_t n, std::vector<std::size_t>& offsets,
-                         std::vector<std::uint32_t>& candidates, const ForEachUpper& forEachUpper,
-                         const ReachEnd& reachEnd)
-    {
-        build(
-            n, offsets, forEachUpper, reachEnd, [](std::size_t s) { return s; },
-            [&](std::size_t total) { candidates.resize(total); }, [](scalar) { return 0; },
-            [&](std::size_t place, std::size_t partner, int) {
-                candidates[place] = static_cast<std::uint32_t>(partner);
-            });
-    }
-
 private:
-    struct Pair {
-        std::uint32_t b;
-        scalar r2;
-    };
     struct Window {
         std::size_t begin = 0;
         std::size_t end = 0;
         // Counts of lower partners per sorted particle, then the fill cursors.
         std::vector<std::size_t> lower;
-        std::vector<Pair> pairs;  // the pairs this thread found, in the order found
+        // The pairs this thread found (upper partners, in the order found) and their values.
+        std::vector<std::uint32_t> partners;
+        std::vector<Value> values;
         bool contains(std::size_t s) const { return s >= begin && s < end; }
     };
     std::vector<std::uint32_t> upperCount_;
     std::vector<std::size_t> upperCursor_;
     std::vector<Window> windows_;
 };
+
+// The neighbour list from pairs found once, rows in the caller's particle order.
+template <class ForEachUpper, class ReachEnd>
+void buildSymmetricList(SymmetricRowBuilder<scalar>& builder, NeighbourList& list,
+                        std::span<const std::uint32_t> order, const ForEachUpper& forEachUpper,
+                        const ReachEnd& reachEnd)
+{
+    builder.build(
+        order.size(), list.offsets, forEachUpper, reachEnd, [&](std::size_t s) { return order[s]; },
+        [&](std::size_t total) {
+            list.indices.resize(total);
+            list.distances.resize(total);
+        },
+        [](scalar r2) { return std::sqrt(r2); },
+        [&](std::size_t place, std::size_t partner, scalar r) {
+            list.indices[place] = order[partner];
+            list.distances[place] = r;
+        });
+}
+
+// A full Verlet list (rows and entries in sorted indices) from pairs found once.
+template <class ForEachUpper, class ReachEnd>
+void buildSymmetricCandidates(SymmetricRowBuilder<NoValue>& builder, std::size_t n,
+                              std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& candidates,
+                              const ForEachUpper& forEachUpper, const ReachEnd& reachEnd)
+{
+    builder.build(
+        n, offsets, forEachUpper, reachEnd, [](std::size_t s) { return s; },
+        [&](std::size_t total) { candidates.resize(total); }, [](scalar) { return NoValue{}; },
+        [&](std::size_t place, std::size_t partner, NoValue) {
+            candidates[place] = static_cast<std::uint32_t>(partner);
+        });
+}
 
 class CandidateRowBuilder {
 public:

@@ -34,8 +34,8 @@ void SmallCellDirectSearch::search(std::span<const Vector> positions)
     NeighbourSearchTimer timer(statistics_.listBuild);
     const scalar radius2 = settings_.radius * settings_.radius;
     const scalar* x = sorted_.data();
-    rowBuilder_.buildList(
-        list_, grid_.order(),
+    neighbourRows::buildSymmetricList(
+        rowBuilder_, list_, grid_.order(),
         [&](std::size_t s, auto&& emit) {
             grid_.forEachAbove(s, [&](std::size_t b) {
                 const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);

@@ -47,8 +47,8 @@ void SmallCellVerletSearch::buildCandidates(std::span<const Vector> positions)
     NeighbourSearchTimer timer(statistics_.verletBuild);
     const scalar cutoff2 = cutoff * cutoff;
     const scalar* x = sorted_.data();
-    candidateBuilder_.buildCandidates(
-        grid_.particleCount(), candidateOffsets_, candidates_,
+    neighbourRows::buildSymmetricCandidates(
+        candidateBuilder_, grid_.particleCount(), candidateOffsets_, candidates_,
         [&](std::size_t s, auto&& emit) {
             grid_.forEachAbove(s, [&](std::size_t b) {
                 const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);

@@ -43,7 +43,7 @@ private:
     // Candidates of each sorted particle (both directions), in sorted indices.
     std::vector<std::size_t> candidateOffsets_;
     std::vector<std::uint32_t> candidates_;
-    neighbourRows::SymmetricRowBuilder candidateBuilder_;
+    neighbourRows::SymmetricRowBuilder<neighbourRows::NoValue> candidateBuilder_;
 };
 
 } // namespace mps
