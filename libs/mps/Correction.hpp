@@ -4,7 +4,11 @@
 //     the pressure gradient evaluated at the predicted positions r*:
 //         u^(n+1) = u* - dt <grad p^(n+1)> / rho,    r^(n+1) = r^n + dt u^(n+1)
 //     (equivalently r^(n+1) = r* - dt^2 <grad p> / rho). `pressureGradient` receives the
-//     gradient used, for checks and output.
+//     gradient used, for checks and output. With the minimum-pressure gradient the minimum
+//     is taken over `minimumMask` (the particles not on the free surface): a surface
+//     neighbour's p = 0 would otherwise become the reference of every particle below the
+//     surface and push it outwards with its full pressure instead of its pressure
+//     difference.
 
 #include "core/ParticleFields.hpp"
 #include "mps/KernelConstants.hpp"
@@ -18,7 +22,8 @@ namespace mps {
 
 void correct(ParticleFields& particles, const NeighbourList& neighbours,
              const KernelConstants& kernel, GradientScheme scheme, scalar rho, scalar deltaT,
-             std::span<const Vector> startPositions, Mask neighbourMask, Mask fluidMask,
+             std::span<const Vector> startPositions, Mask neighbourMask, Mask minimumMask,
+             Mask fluidMask,
              std::span<Vector> pressureGradient);
 
 } // namespace mps

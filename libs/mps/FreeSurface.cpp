@@ -1,5 +1,7 @@
 #include "mps/FreeSurface.hpp"
 
+#include "mps/Parallel.hpp"
+
 #include "core/Error.hpp"
 
 #include <cmath>
@@ -60,7 +62,7 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
     std::size_t surface = 0;
     if (settings.scheme == FreeSurfaceScheme::numberDensity) {
         const scalar threshold = settings.beta * kernel.n0;
-#pragma omp parallel for reduction(+ : surface) schedule(static)
+#pragma omp parallel for reduction(+ : surface) schedule(static) if (count > parallelThreshold)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
             flags[i] = candidates[i] && n[i] < threshold;
             surface += flags[i];
@@ -77,7 +79,7 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
     }
     const scalar radius = settings.circleRadius * kernel.l0;
     const scalar cover = settings.coverRadius * kernel.l0;
-#pragma omp parallel reduction(+ : surface)
+#pragma omp parallel reduction(+ : surface) if (count > parallelThreshold)
     {
         std::vector<std::uint8_t> covered(static_cast<std::size_t>(settings.points));
 #pragma omp for schedule(dynamic, 256)

@@ -45,7 +45,7 @@ bool Box::contains(const Vector& x, int dimension) const
 MpsSchemes MpsSchemes::read(const Dictionary& dict)
 {
     dict.checkKeywords({"supportRadii", "gradient", "freeSurface", "freeSurfaceCoeffs",
-                        "wallBoundary", "densityErrorCompensation", "clampNegativePressure",
+                        "wallBoundary", "densityErrorCompensation", "clampNegativePressure", "pressureEquation",
                         "neighbourSearch",
                         "neighbourSearchCoeffs", "reorderInterval", "domain"});
     MpsSchemes s;
@@ -85,6 +85,15 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
                          : WallBoundary::neumann;
     s.densityErrorCompensation = dict.getOrDefault<bool>("densityErrorCompensation", true);
     s.clampNegativePressure = dict.getOrDefault<bool>("clampNegativePressure", true);
+    if (const Dictionary* equation = dict.findDict("pressureEquation")) {
+        equation->checkKeywords({"relaxation", "compressibility"});
+        s.sourceRelaxation = positive(*equation, "relaxation", s.sourceRelaxation);
+        s.compressibility = equation->getOrDefault<scalar>("compressibility", s.compressibility);
+        if (s.sourceRelaxation > 1 || s.compressibility < 0) {
+            throw equation->error("relaxation", "relaxation must lie in (0, 1] and compressibility "
+                                                "must not be negative");
+        }
+    }
 
     s.neighbourSearch = dict.getOrDefault<std::string>("neighbourSearch", s.neighbourSearch);
     const auto searches = NeighbourSearch::names();

@@ -29,6 +29,14 @@
 //     outwards and the surface blows up within a few hundred steps. The liquid carries no
 //     tension, so zero is the physical floor.
 //
+//     pressureEquation: `relaxation` gamma multiplies the source, gamma rho (n0 - n*)/(n0 dt^2),
+//     and `compressibility` alpha (1/Pa) adds the artificial compressibility term
+//     -(rho alpha / dt^2) p_i to each fluid row, as in Koshizuka's reference MPS code
+//     (gamma 0.2, alpha 0.45e-9, the compressibility of water). The 1/dt^2 source turns
+//     any number-density error into a pressure pulse; relaxing it lets the compression
+//     build up over several steps, and the compressibility term makes the matrix
+//     diagonally dominant. gamma = 1, alpha = 0 is the bare equation of the paper.
+//
 //     domain: particles leaving it are removed and counted. Default: the lattice bounds
 //     enlarged on every side by 10% of their largest extent plus 4 l0 (room for splashes
 //     above an open tank, while a particle escaping through a wall is caught).
@@ -41,6 +49,7 @@
 //     wallBoundary              neumann;           // neumann | dummyParticles
 //     densityErrorCompensation  yes;
 //     clampNegativePressure     yes;
+//     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; }
 //     neighbourSearch           smallCellVerlet;
 //     neighbourSearchCoeffs     { skin 0.5; }      // in l0
 //     reorderInterval           100;               // steps between cell reorderings, 0: never
@@ -80,6 +89,8 @@ struct MpsSchemes {
     WallBoundary wallBoundary = WallBoundary::neumann;
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;
+    scalar sourceRelaxation = 0.2;
+    scalar compressibility = 0.45e-9;  // 1/Pa
     std::string neighbourSearch = "smallCellVerlet";
     scalar skin = 0.5;  // in l0
     label reorderInterval = 100;

@@ -195,6 +195,8 @@ void MpsSolver::logSetup()
       << name(schemes_.freeSurface.scheme) << ", wallBoundary " << name(schemes_.wallBoundary)
       << ", densityErrorCompensation " << (schemes_.densityErrorCompensation ? "yes" : "no")
       << ", clampNegativePressure " << (schemes_.clampNegativePressure ? "yes" : "no")
+      << ", source relaxation " << schemes_.sourceRelaxation << ", compressibility "
+      << schemes_.compressibility
       << ", neighbourSearch " << schemes_.neighbourSearch << "\n";
     s << "Pressure solver: " << pressureSolver_->description() << ", tolerance "
       << pressureSettings_.tolerance << ", maxIter " << pressureSettings_.maxIter << "\n";
@@ -409,6 +411,7 @@ void MpsSolver::advance(scalar dt)
         }
         const PressureEquationInput input{list, particles_.position(), particles_.type(), nStar_,
                                           freeSurface_, compensation, rho_, dt,
+                                          schemes_.sourceRelaxation, schemes_.compressibility,
                                           bodyForce - wallAcceleration_};
         assemblePressureSystem(kernel_, schemes_.wallBoundary, input, system_);
     }
@@ -440,8 +443,12 @@ void MpsSolver::advance(scalar dt)
     }
     {
         const auto scope = timers_.measure(TimedStage::correction);
+        minimumMask_.resize(count);
+        for (std::size_t i = 0; i < count; ++i) {
+            minimumMask_[i] = interactingMask_[i] && !freeSurface_[i];
+        }
         correct(particles_, list, kernel_, schemes_.gradient, rho_, dt, startPositions_,
-                interactingMask_, fluidMask_, pressureGradient_);
+                interactingMask_, minimumMask_, fluidMask_, pressureGradient_);
     }
     if (!models_->at(Stage::shifting).empty()) {
         const auto scope = timers_.measure(TimedStage::shifting);

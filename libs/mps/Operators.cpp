@@ -1,5 +1,7 @@
 #include "mps/Operators.hpp"
 
+#include "mps/Parallel.hpp"
+
 #include <algorithm>
 
 namespace mps {
@@ -7,7 +9,7 @@ namespace mps {
 void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask, std::span<scalar> n)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         scalar sum = 0;
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
@@ -22,12 +24,12 @@ void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask, std
 
 void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
               std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
-              Mask targetMask, std::span<Vector> result)
+              Mask minimumMask, Mask targetMask, std::span<Vector> result)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
     const scalar factor = kernel.dimension / kernel.n0Gradient;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (!targetMask[i]) {
             result[i].setZero();
@@ -37,7 +39,7 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, Gradient
         if (scheme == GradientScheme::minimumPressure) {
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 const auto j = list.indices[k];
-                if (list.distances[k] < re && neighbourMask[j]) {
+                if (list.distances[k] < re && minimumMask[j]) {
                     reference = std::min(reference, phi[j]);
                 }
             }
@@ -64,7 +66,7 @@ void laplacianOf(const NeighbourList& list, const KernelConstants& kernel, std::
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reLaplacian;
     const scalar factor = 2 * kernel.dimension / (kernel.n0Laplacian * kernel.lambdaLaplacian);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (!targetMask[i]) {
             result[i] = zero;

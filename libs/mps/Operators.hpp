@@ -4,7 +4,8 @@
 //     neighbour list, each operator with its own support radius (pairs with r_ij < re):
 //       number density  n_i = sum_j w(r_ij)
 //       gradient        <grad phi>_i = d/n0 sum_j (phi_j - phi_i) (r_j - r_i) w / r_ij^2
-//                       (minimumPressure: phi_i replaced by min(phi_i, min_j phi_j))
+//                       (minimumPressure: phi_i replaced by min(phi_i, min_j phi_j), the
+//                       minimum taken over the neighbours in `minimumMask`)
 //       Laplacian       <lap phi>_i = 2d/(n0 lambda) sum_j (phi_j - phi_i) w
 //     `neighbourMask` says which particles take part as neighbours j (e.g. not dummies);
 //     `targetMask` says for which particles i the operator is evaluated (others get 0).
@@ -27,7 +28,7 @@ void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask,
 
 void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
               std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
-              Mask targetMask, std::span<Vector> result);
+              Mask minimumMask, Mask targetMask, std::span<Vector> result);
 
 void laplacian(const NeighbourList& list, const KernelConstants& kernel,
                std::span<const scalar> phi, Mask neighbourMask, Mask targetMask,

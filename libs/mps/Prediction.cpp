@@ -1,5 +1,7 @@
 #include "mps/Prediction.hpp"
 
+#include "mps/Parallel.hpp"
+
 namespace mps {
 
 void predict(ParticleFields& particles, scalar deltaT, const Vector& bodyForce,
@@ -9,7 +11,7 @@ void predict(ParticleFields& particles, scalar deltaT, const Vector& bodyForce,
     auto& u = particles.U();
     const auto& types = particles.type();
     const auto count = static_cast<std::ptrdiff_t>(types.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (types[i] == static_cast<label>(ParticleType::fluid)) {
             u[i] += deltaT * (bodyForce + (acceleration.empty() ? Vector::Zero() : acceleration[i]));

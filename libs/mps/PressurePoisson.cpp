@@ -1,5 +1,7 @@
 #include "mps/PressurePoisson.hpp"
 
+#include "mps/Parallel.hpp"
+
 #include "core/ParticleFields.hpp"
 
 #include <algorithm>
@@ -81,12 +83,14 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
     const scalar laplacianFactor =
         2 * kernel.dimension / (kernel.n0Laplacian * kernel.lambdaLaplacian);
     const scalar wallRowScale = 2 * kernel.dimension / kernel.lambdaLaplacian;
-    const scalar sourceFactor = in.rho / (kernel.n0 * in.deltaT * in.deltaT);
+    const scalar sourceFactor =
+        in.sourceRelaxation * in.rho / (kernel.n0 * in.deltaT * in.deltaT);
+    const scalar compressibilityTerm = in.rho * in.compressibility / (in.deltaT * in.deltaT);
     auto isNeumannRow = [&](std::size_t i) { return neumann && in.types[i] == wall; };
 
     // Pass 1: entries per row, so that rows can be filled in parallel.
     std::vector<int> rowStart(rows + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
     for (std::ptrdiff_t row = 0; row < static_cast<std::ptrdiff_t>(rows); ++row) {
         const std::size_t i = system.particleOf[row];
         int entries = 1;
@@ -114,7 +118,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
     system.source.resize(static_cast<Eigen::Index>(rows));
 
     // Pass 2: the entries, each row sorted by column as compressed storage expects.
-#pragma omp parallel
+#pragma omp parallel if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
     {
         std::vector<std::pair<int, scalar>> entries;
 #pragma omp for schedule(static)
@@ -143,6 +147,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
                         entries.emplace_back(static_cast<int>(system.unknownOf[j]), c);
                     }
                 }
+                diagonal -= compressibilityTerm;
                 source = sourceFactor * (kernel.n0 - in.numberDensity[i]);
                 if (!in.compensation.empty()) {
                     source += in.compensation[i];

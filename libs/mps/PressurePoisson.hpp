@@ -2,7 +2,7 @@
 // Description
 //     Assembly of the pressure Poisson equation at the predicted positions (stage
 //     "assembly"):
-//         <lap p>_i = rho (n0 - n*_i) / (n0 dt^2) + ECS_i
+//         <lap p>_i - (rho alpha / dt^2) p_i = gamma rho (n0 - n*_i) / (n0 dt^2) + ECS_i
 //     for every fluid particle not on the free surface (p = 0 there), with the wall
 //     treatment of system/mpsSchemes:
 //       neumann         each first-layer wall particle w takes the pressure of its nearest
@@ -39,6 +39,8 @@ struct PressureEquationInput {
     std::span<const scalar> compensation;   // ECS_i, or empty when switched off
     scalar rho = 1000;
     scalar deltaT = 0;
+    scalar sourceRelaxation = 1;  // gamma on rho (n0 - n*)/(n0 dt^2)
+    scalar compressibility = 0;   // alpha: -(rho alpha/dt^2) p_i on the Laplacian rows
     Vector wallForce = Vector::Zero();      // f - a_wall for the Neumann rows
 };
 

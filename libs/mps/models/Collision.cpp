@@ -1,5 +1,7 @@
 #include "mps/models/Collision.hpp"
 
+#include "mps/Parallel.hpp"
+
 namespace mps {
 
 Collision::Collision(const ModelSetup& setup)
@@ -22,7 +24,7 @@ void Collision::collide(StepContext& context)
     constexpr auto fluid = static_cast<label>(ParticleType::fluid);
     constexpr auto wall = static_cast<label>(ParticleType::wall);
     change_.assign(types.size(), Vector::Zero());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (types[i] != fluid) {
             continue;

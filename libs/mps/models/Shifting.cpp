@@ -1,5 +1,7 @@
 #include "mps/models/Shifting.hpp"
 
+#include "mps/Parallel.hpp"
+
 namespace mps {
 
 Shifting::Shifting(const ModelSetup& setup)
@@ -21,7 +23,7 @@ void Shifting::shift(StepContext& context)
     constexpr auto fluid = static_cast<label>(ParticleType::fluid);
     constexpr auto dummy = static_cast<label>(ParticleType::dummy);
     change_.assign(types.size(), Vector::Zero());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (types[i] != fluid) {
             continue;

@@ -1,0 +1,1 @@
+mps_add_test(mps mpsNumerics mpsCore)

@@ -1,0 +1,66 @@
+// Free-surface detection on a block of particles in vacuum: both tests flag exactly the
+// outer ring.
+
+#include "LatticeHelpers.hpp"
+
+#include "mps/FreeSurface.hpp"
+#include "mps/Operators.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace mps;
+
+TEST_CASE("free-surface detection flags exactly the outer rows of a block", "[freeSurface]")
+{
+    const scalar l0 = 0.01;
+    const int side = 12;
+    const auto x = test::squareLattice(side, side, l0);
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    std::vector<scalar> n(x.size());
+    numberDensity(list, kernel.reNumberDensity, all, n);
+
+    for (const FreeSurfaceScheme scheme : {FreeSurfaceScheme::numberDensity, FreeSurfaceScheme::coveredCircle}) {
+        FreeSurfaceSettings settings;
+        settings.scheme = scheme;
+        std::vector<std::uint8_t> flags(x.size());
+        const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, flags);
+        INFO("scheme " << name(scheme));
+        CHECK(count == std::size_t(4 * side - 4));
+        for (int b = 0; b < side; ++b) {
+            for (int a = 0; a < side; ++a) {
+                const bool outer = a == 0 || b == 0 || a == side - 1 || b == side - 1;
+                CHECK(bool(flags[b * side + a]) == outer);
+            }
+        }
+    }
+}
+
+TEST_CASE("the covered circle is uncovered by a neighbour farther than the cover radius",
+          "[freeSurface]")
+{
+    const scalar l0 = 1;
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    FreeSurfaceSettings settings;  // circle radius 1 l0, cover 0.75 l0
+    // Particle 0 surrounded by a ring of 12 neighbours at distance 1: every circle point lies
+    // within 2 sin(15 deg) = 0.52 of one of them, so it is covered.
+    std::vector<Vector> x{Vector::Zero()};
+    for (int k = 0; k < 12; ++k) {
+        const scalar angle = k * 3.14159265358979 / 6;
+        x.emplace_back(std::cos(angle), std::sin(angle), 0);
+    }
+    auto list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    std::vector<scalar> n(x.size(), kernel.n0);
+    std::vector<std::uint8_t> candidates(x.size(), 0);
+    candidates[0] = 1;
+    std::vector<std::uint8_t> flags(x.size());
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, test::allOf(x.size()), flags) == 0);
+    // Without the neighbours at 60, 90 and 120 deg the point (0, 1) is 1.0 from the nearest.
+    std::vector<std::uint8_t> cover = test::allOf(x.size());
+    cover[3] = cover[4] = cover[5] = 0;
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, cover, flags) == 1);
+    CHECK(flags[0] == 1);
+}

@@ -1,0 +1,63 @@
+// Lattice constants and the MPS operators on perfect lattices, against analytic values.
+
+#include "LatticeHelpers.hpp"
+
+#include "mps/KernelConstants.hpp"
+#include "mps/Operators.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mps;
+
+TEST_CASE("n0 and lambda of the 2D lattice match the published values", "[kernel]")
+{
+    const scalar l0 = 0.005;
+    struct Expected { scalar re, n0, lambda; };
+    for (const Expected e : {Expected{2.1, 6.5397, 1.3884}, Expected{3.1, 18.9764, 2.4485},
+                             Expected{4.0, 35.6092, 3.7071}}) {
+        const KernelConstants k = KernelConstants::make(2, l0, {e.re, e.re, e.re});
+        CHECK(k.n0 == Approx(e.n0).epsilon(1e-4));
+        CHECK(k.n0Laplacian == Approx(e.n0).epsilon(1e-4));
+        CHECK(k.lambdaLaplacian / (l0 * l0) == Approx(e.lambda).epsilon(1e-4));
+        CHECK(k.reLaplacian == Approx(e.re * l0));
+    }
+}
+
+TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^2 is 2d",
+          "[operators]")
+{
+    const scalar l0 = 0.01;
+    const auto x = test::squareLattice(15, 15, l0);
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    const std::size_t centre = 7 * 15 + 7;  // 7 l0 from every edge: a full 4 l0 neighbourhood
+
+    const Vector slope(3.0, -2.0, 0.0);
+    std::vector<scalar> linear(x.size());
+    std::vector<scalar> quadratic(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        linear[i] = 5.0 + slope.dot(x[i]);
+        quadratic[i] = x[i].squaredNorm();
+    }
+    std::vector<Vector> grad(x.size());
+    gradient(list, kernel, GradientScheme::standard, x, linear, all, all, all, grad);
+    CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));
+    CHECK(grad[centre].y() == Approx(slope.y()).epsilon(1e-10));
+
+    // The minimum-pressure variant shifts phi_i by a constant, whose contributions cancel
+    // on a symmetric neighbourhood: exact here too, but not next to the edge.
+    gradient(list, kernel, GradientScheme::minimumPressure, x, linear, all, all, all, grad);
+    CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));
+    const std::size_t edge = 7;  // bottom row, no neighbours below
+    CHECK(std::abs(grad[edge].y() - slope.y()) > 1.0);
+
+    std::vector<scalar> lap(x.size());
+    laplacian(list, kernel, std::span<const scalar>(quadratic), all, all, lap);
+    CHECK(lap[centre] == Approx(4.0).epsilon(0.03));
+
+    std::vector<scalar> n(x.size());
+    numberDensity(list, kernel.reNumberDensity, all, n);
+    CHECK(n[centre] == Approx(kernel.n0).epsilon(1e-12));
+    CHECK(n[0] < 0.5 * kernel.n0);  // a corner has a quarter of the neighbourhood
+}

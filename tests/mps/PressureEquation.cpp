@@ -1,0 +1,137 @@
+// The pressure Poisson system: hydrostatic pressure in a column, agreement of the solvers,
+// the symmetry of each wall treatment, and the signs of the error-compensating source.
+
+#include "LatticeHelpers.hpp"
+
+#include "mps/DensityErrorCompensation.hpp"
+#include "mps/FreeSurface.hpp"
+#include "mps/Operators.hpp"
+#include "mps/PressurePoisson.hpp"
+#include "mps/PressureSolver.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mps;
+
+namespace {
+
+// A 10 x 12 block of fluid on a floor of one wall layer and two dummy layers, top row
+// flagged as free surface, particles predicted to have fallen by g dt^2.
+struct Column {
+    scalar l0 = 0.01, rho = 1000, dt = 1e-3;
+    std::vector<Vector> x;
+    std::vector<label> types;
+    KernelConstants kernel = KernelConstants::make(2, 0.01, {2.1, 2.1, 4.0});
+    NeighbourList list;
+    std::vector<scalar> n;
+    std::vector<std::uint8_t> surface;
+
+    Column()
+    {
+        for (int b = -3; b < 12; ++b) {
+            for (int a = 0; a < 10; ++a) {
+                x.emplace_back((a + 0.5) * l0, (b + 0.5) * l0, 0);
+                types.push_back(b >= 0 ? 0 : b == -1 ? 1 : 2);
+                if (b >= 0) {
+                    x.back().y() -= 9.81 * dt * dt;
+                }
+            }
+        }
+        list = test::bruteForceNeighbours(x, kernel.maxRadius());
+        n.resize(x.size());
+        numberDensity(list, kernel.reNumberDensity, test::allOf(x.size()), n);
+        surface.assign(x.size(), 0);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            surface[i] = types[i] == 0 && x[i].y() > 11 * l0;
+        }
+    }
+
+    PressureSystem assemble(WallBoundary wall) const
+    {
+        PressureSystem system;
+        const PressureEquationInput input{list, x, types, n, surface, {}, rho, dt, 1, 0,
+                                          Vector(0, -9.81, 0)};
+        assemblePressureSystem(kernel, wall, input, system);
+        return system;
+    }
+};
+
+DenseVector solveWith(const std::string& solver, const PressureSystem& system)
+{
+    PressureSolverSettings settings;
+    settings.solver = solver;
+    settings.tolerance = 1e-12;
+    DenseVector x = DenseVector::Zero(static_cast<Eigen::Index>(system.size()));
+    const SolveResult result = PressureSolver::New(settings)->solve(system.matrix, system.source, x);
+    INFO(solver << ": residual " << result.residual);
+    CHECK(result.converged);
+    CHECK(result.residual < 1e-9);
+    return x;
+}
+
+bool symmetric(const SparseMatrix& A)
+{
+    const SparseMatrix transposed = A.transpose();
+    return (A - transposed).norm() <= 1e-12 * A.norm();
+}
+
+} // namespace
+
+TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[pressure]")
+{
+    const Column column;
+    const PressureSystem neumann = column.assemble(WallBoundary::neumann);
+    const PressureSystem standard = column.assemble(WallBoundary::dummyParticles);
+    CHECK_FALSE(symmetric(neumann.matrix));
+    CHECK(symmetric(standard.matrix));
+
+    // Neumann: one row per first-layer wall particle, none for dummies or the surface.
+    std::size_t walls = 0;
+    for (std::size_t i = 0; i < column.x.size(); ++i) {
+        if (column.types[i] == 2 || column.surface[i]) {
+            CHECK(neumann.unknownOf[i] < 0);
+        }
+        walls += column.types[i] == 1 && neumann.unknownOf[i] >= 0;
+    }
+    CHECK(walls == 10);
+
+    const DenseVector reference = solveWith("UMFPACK", neumann);
+    for (const std::string solver : {"BiCGSTAB", "KLU"}) {
+        CHECK((solveWith(solver, neumann) - reference).norm() < 1e-7 * reference.norm());
+    }
+    const DenseVector lu = solveWith("UMFPACK", standard);
+    CHECK((solveWith("CHOLMOD", standard) - lu).norm() < 1e-9 * lu.norm());
+
+    // A Neumann wall row says p_w - p_f = rho g l0 with f the fluid particle right above.
+    std::vector<scalar> p(column.x.size());
+    neumann.scatter(reference, p);
+    for (std::size_t i = 0; i < column.x.size(); ++i) {
+        if (column.types[i] == 1) {
+            CHECK(p[i] - p[i + 10] == Approx(column.rho * 9.81 * (column.x[i + 10].y() - column.x[i].y())));
+        }
+    }
+}
+
+TEST_CASE("an unknown pressure solver lists the valid ones", "[pressure]")
+{
+    const Dictionary dict = Dictionary::parse("pressure { solver PCG; }", "mpsSolution");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(dict),
+                      Catch::Contains("unknown pressure solver 'PCG'") &&
+                          Catch::Contains("BiCGSTAB UMFPACK KLU CHOLMOD"));
+}
+
+TEST_CASE("the error-compensating source pushes n back towards n0", "[pressure][ecs]")
+{
+    const scalar n0 = 6.5, rho = 1000, dt = 1e-3;
+    // compressed and compressing; compressed but relaxing; expanded and expanding; steady at n0
+    const std::vector<scalar> now{6.6, 6.6, 6.4, 6.5};
+    const std::vector<scalar> before{6.55, 6.65, 6.45, 6.5};
+    std::vector<scalar> source(4);
+    densityErrorCompensation(now, before, n0, rho, dt, source);
+    const scalar eps0 = 0.1 / n0, deps0 = 0.05 / n0;
+    CHECK(source[0] == Approx(-rho / (dt * dt) * 2 * eps0 * deps0));
+    CHECK(source[0] < 0);      // raises the pressure: pushes particles apart
+    CHECK(source[1] == Approx(0).margin(1e-9));  // |eps| deps + |deps| eps cancel
+    CHECK(source[2] > 0);      // lowers the pressure: draws particles together
+    CHECK(source[3] == 0);
+}
