@@ -15,6 +15,11 @@ namespace {
 // recursive reader (and the recursive destructor) off the end of the stack.
 constexpr std::size_t maxNesting = 200;
 
+// Macros copying macros grow exponentially (`b $a $a; c $b $b; ...`); a bound on what all
+// expansions of one read may copy turns that into an error instead of a hang. Real
+// dictionaries copy a few hundred tokens at most.
+constexpr std::size_t maxMacroCopies = 100000;
+
 bool isPunctuation(const Token& token, const char* text)
 {
     return token.kind == Token::Kind::punctuation && token.text == text;
@@ -57,6 +62,16 @@ std::string readText(const fs::path& file, const SourcePosition& requestedAt, co
         throw Error("cannot read " + what + " '" + file.string() + "'", requestedAt);
     }
     return content.str();
+}
+
+// Entries and tokens in a dictionary, sub-dictionaries included: the cost of copying it.
+std::size_t copySize(const Dictionary& dict)
+{
+    std::size_t size = 0;
+    for (const auto& e : dict.entries()) {
+        size += 1 + (e.isDict() ? copySize(e.dict()) : e.tokens().size());
+    }
+    return size;
 }
 
 // Later entries override earlier ones; two sub-dictionaries merge key by key.
@@ -169,6 +184,7 @@ private:
             throw Error("macro '" + macro.text + "' stands as an entry but names a value, not a sub-dictionary",
                         macro.where);
         }
+        spendCopies(copySize(referenced.dict()), macro);
         const Dictionary source = referenced.dict();  // a copy: merging may touch the original
         for (const auto& e : source.entries()) {
             merge(dict, e);
@@ -203,6 +219,7 @@ private:
         if (value.size() == 1 && isMacro(value[0])) {
             const Entry& referenced = resolve(value[0]);
             if (referenced.isDict()) {
+                spendCopies(copySize(referenced.dict()), value[0]);
                 Dictionary copy = referenced.dict();
                 merge(dict, Entry(keyword.text, std::move(copy), keyword.where));
                 return;
@@ -274,7 +291,7 @@ private:
         return value.empty() ? keyword.where : value.back().where;
     }
 
-    std::vector<Token> expandMacros(std::vector<Token> value) const
+    std::vector<Token> expandMacros(std::vector<Token> value)
     {
         if (std::none_of(value.begin(), value.end(), isMacro)) {
             return value;
@@ -291,6 +308,7 @@ private:
                 throw Error("macro '" + token.text + "' names a sub-dictionary; it can only stand alone as a value or an entry",
                             token.where);
             }
+            spendCopies(referenced.tokens().size(), token);
             // Spliced tokens take the macro's position: errors point at where they are used.
             for (Token spliced : referenced.tokens()) {
                 spliced.where = token.where;
@@ -340,6 +358,17 @@ private:
         }
     }
 
+    void spendCopies(std::size_t count, const Token& macro)
+    {
+        macroCopies_ += count;
+        if (macroCopies_ > maxMacroCopies) {
+            throw Error("macro '" + macro.text + "': macros have copied more than " + std::to_string(maxMacroCopies)
+                            + " tokens in this file (macros copying macros?)",
+                        macro.where);
+        }
+    }
+
+    std::size_t macroCopies_ = 0;
     std::vector<Dictionary*> scopes_;
     std::vector<std::string> includeChain_;
     std::vector<fs::path> includeIdentities_;

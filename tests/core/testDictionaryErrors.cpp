@@ -377,3 +377,21 @@ TEST_CASE("Error puts as much of the position in front of the message as is know
     CHECK(std::string(Error("bad").what()) == "bad");
     CHECK(SourcePosition{"", 3}.str().empty());
 }
+
+TEST_CASE("Macros copying macros stop with an error instead of growing without bound", "[dictionary][errors]")
+{
+    // Each line doubles the one before: 2^25 tokens (or entries) by the last line.
+    std::string tokens = "a x;\n";
+    std::string dicts = "a { x 1; }\n";
+    for (char c = 'b'; c <= 'z'; ++c) {
+        const std::string previous(1, static_cast<char>(c - 1));
+        tokens += std::string(1, c) + " $" + previous + " $" + previous + ";\n";
+        dicts += std::string(1, c) + " { x $" + previous + "; y $" + previous + "; }\n";
+    }
+    // Building letter k copies 2^k tokens, 2^(k+1) - 2 in all: past 10^5 at `q` (k = 16, line 17).
+    CHECK(parseError(tokens)
+          == "system/testDict:17: macro '$p': macros have copied more than 100000 tokens in this file (macros copying macros?)");
+    CHECK_THAT(parseError(dicts), Catch::Contains(": macros have copied more than 100000 tokens in this file"));
+    // Copies that stay within the bound are fine.
+    CHECK(Dictionary::parse(tokens.substr(0, tokens.find("\nk ")), "d").entry("j").tokens().size() == 512);
+}
