@@ -19,6 +19,8 @@
 //       `$:a.b` starts at the top level. In a value the referenced entry's tokens are
 //       spliced in; a value that is only `$dict` copies the sub-dictionary; `$dict` standing
 //       as an entry merges its entries here. Macros inside quoted strings are not expanded.
+//       All macros of one read may copy at most 100000 tokens and entries, so macros that
+//       copy each other doubling at every step end in an error rather than a hang.
 //     - `#include "file"` resolves relative to the including file's folder; an include
 //       cycle is an error naming the chain. Other `#` directives are errors.
 //     - A stray `;` between entries is ignored. `[ ]` (dimension sets) are kept as tokens
