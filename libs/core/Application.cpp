@@ -13,10 +13,10 @@ namespace fs = std::filesystem;
 
 namespace mps {
 
-// Kept equal to project(VERSION) in the top-level CMakeLists.txt.
+// project(VERSION) of the top-level CMakeLists.txt, passed in by libs/core/CMakeLists.txt.
 const char* version()
 {
-    return "0.1.0";
+    return MPS_VERSION;
 }
 
 void logInfo(const std::string& line)

@@ -367,6 +367,14 @@ TEST_CASE("closestSpelling finds typos, not unrelated words", "[dictionary][spel
     CHECK(closestSpelling("endTime", {}).empty());
 }
 
+TEST_CASE("closestSpelling counts a swap of neighbouring letters as one edit", "[dictionary][spelling]")
+{
+    CHECK(closestSpelling("mni", {"min", "max"}) == "min");
+    CHECK(closestSpelling("rigth", {"left", "right", "top"}) == "right");
+    CHECK(closestSpelling("tpo", {"left", "right", "top"}) == "top");
+    CHECK(closestSpelling("xam", {"min", "max"}).empty());
+}
+
 TEST_CASE("Error puts as much of the position in front of the message as is known", "[error]")
 {
     const Error positioned("bad", SourcePosition{"system/controlDict", 12});
