@@ -44,6 +44,10 @@ target_include_directories(mpsCoreFuzz PUBLIC ${mps_root}/libs ${CMAKE_CURRENT_S
 target_link_libraries(mpsCoreFuzz PUBLIC Eigen3::Eigen Boost::program_options)
 target_compile_options(mpsCoreFuzz PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(mpsCoreFuzz PUBLIC ${sanitizers})
+# The suite's version, as libs/core/CMakeLists.txt passes it (for the banner).
+file(READ ${mps_root}/CMakeLists.txt mps_top_level)
+string(REGEX MATCH "project\\(mps VERSION ([0-9.]+)" mps_project "${mps_top_level}")
+target_compile_definitions(mpsCoreFuzz PRIVATE MPS_VERSION="${CMAKE_MATCH_1}")
 
 foreach(target fuzzDictionary fuzzFieldFile)
     add_executable(${target} targets/${target}.cpp)
