@@ -47,7 +47,7 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
     dict.checkKeywords({"supportRadii", "gradient", "freeSurface", "freeSurfaceCoeffs",
                         "wallBoundary", "densityErrorCompensation", "clampNegativePressure", "pressureEquation",
                         "neighbourSearch",
-                        "neighbourSearchCoeffs", "reorderInterval", "domain"});
+                        "neighbourSearchCoeffs", "domain"});
     MpsSchemes s;
     if (const Dictionary* radii = dict.findDict("supportRadii")) {
         radii->checkKeywords({"numberDensity", "gradient", "laplacian"});
@@ -111,10 +111,6 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
         if (s.skin < 0) {
             throw coeffs->error("skin", "skin must not be negative");
         }
-    }
-    s.reorderInterval = dict.getOrDefault<label>("reorderInterval", s.reorderInterval);
-    if (s.reorderInterval < 0) {
-        throw dict.error("reorderInterval", "reorderInterval must be 0 (never) or positive");
     }
     if (const Dictionary* domain = dict.findDict("domain")) {
         domain->checkKeywords({"min", "max"});

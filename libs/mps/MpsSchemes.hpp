@@ -52,7 +52,6 @@
 //     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; }
 //     neighbourSearch           smallCellVerlet;
 //     neighbourSearchCoeffs     { skin 0.5; }      // in l0
-//     reorderInterval           100;               // steps between cell reorderings, 0: never
 //     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); }   // optional
 
 #include "core/Dictionary.hpp"
@@ -93,7 +92,6 @@ struct MpsSchemes {
     scalar compressibility = 0.45e-9;  // 1/Pa
     std::string neighbourSearch = "smallCellVerlet";
     scalar skin = 0.5;  // in l0
-    label reorderInterval = 100;
     std::optional<Box> domain;
 
     static MpsSchemes read(const Dictionary& dict);

@@ -1,0 +1,126 @@
+// Cases with a mistake fail at once with exit code 1 and a message that names the problem.
+
+#include "TankCase.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace mps;
+
+namespace {
+
+test::TankSpec smallTank()
+{
+    test::TankSpec spec;
+    spec.tankColumns = 6;
+    spec.tankRows = 6;
+    spec.fluidColumns = 4;
+    spec.fluidRows = 4;
+    return spec;
+}
+
+// Lets `spoil` break the case files, writes the case, runs mpsSolve and checks exit code and message.
+template <class Spoil>
+void expectFailure(const std::string& name, Spoil spoil, const std::string& message)
+{
+    const auto root = test::scratchCase("bad-" + name);
+    test::CaseFiles files(smallTank());
+    files.text["system/controlDict"] += "endTime 0.002;\n";
+    spoil(files);
+    files.write(root, test::makeTank(smallTank()));
+    const auto run = test::runTool("mpsSolve", root);
+    INFO(run.log);
+    CHECK(run.exitCode == 1);
+    CHECK(run.log.find("FATAL ERROR") != std::string::npos);
+    CHECK(run.log.find(message) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(root / "0.002"));
+    std::filesystem::remove_all(root);
+}
+
+} // namespace
+
+TEST_CASE("a support radius below l0 is rejected", "[solver][bad]")
+{
+    expectFailure("radius", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "supportRadii { numberDensity 0.8; }\n";
+    }, "must be greater than 1");
+}
+
+TEST_CASE("an unknown model name lists the valid models", "[solver][bad]")
+{
+    expectFailure("model", [](test::CaseFiles& f) {
+        f.text["constant/mpsModels"] = "models (gravity surfaceTension);\n";
+    }, "unknown model 'surfaceTension'; valid models: gravity laminarViscosity collision shifting frameAcceleration");
+}
+
+TEST_CASE("an unknown pressure solver lists the valid solvers", "[solver][bad]")
+{
+    expectFailure("solver", [](test::CaseFiles& f) {
+        f.text["system/mpsSolution"] = "pressure { solver GMRES; }\n";
+    }, "unknown pressure solver 'GMRES'; valid solvers: BiCGSTAB UMFPACK KLU CHOLMOD");
+}
+
+TEST_CASE("CHOLMOD is refused for the non-symmetric Neumann wall matrix", "[solver][bad]")
+{
+    expectFailure("cholmod", [](test::CaseFiles& f) {
+        f.text["system/mpsSolution"] = "pressure { solver CHOLMOD; }\n";
+    }, "needs a symmetric matrix");
+}
+
+TEST_CASE("maxDeltaT must be positive", "[solver][bad]")
+{
+    expectFailure("maxDeltaT", [](test::CaseFiles& f) {
+        f.text["system/controlDict"] += "maxDeltaT 0;\n";
+    }, "maxDeltaT");
+}
+
+TEST_CASE("a missing field of the start time is named", "[solver][bad]")
+{
+    const auto root = test::scratchCase("bad-missingU");
+    test::CaseFiles files(smallTank());
+    files.write(root, test::makeTank(smallTank()));
+    std::filesystem::remove(root / "0" / "U");
+    const auto run = test::runTool("mpsSolve", root);
+    INFO(run.log);
+    CHECK(run.exitCode == 1);
+    CHECK(run.log.find("FATAL ERROR") != std::string::npos);
+    CHECK(run.log.find("U") != std::string::npos);
+    std::filesystem::remove_all(root);
+}
+
+TEST_CASE("fields of different lengths are rejected", "[solver][bad]")
+{
+    const auto root = test::scratchCase("bad-lengths");
+    test::CaseFiles files(smallTank());
+    ParticleFields fields = test::makeTank(smallTank());
+    files.write(root, fields);
+    fields.resize(fields.size() - 1);
+    writeFieldFile(root / "0" / "p", "p", fields.data("p"), WriteFormat::ascii, 6);
+    const auto run = test::runTool("mpsSolve", root);
+    INFO(run.log);
+    CHECK(run.exitCode == 1);
+    CHECK(run.log.find("FATAL ERROR") != std::string::npos);
+    CHECK(run.log.find("p") != std::string::npos);
+    std::filesystem::remove_all(root);
+}
+
+TEST_CASE("a case without laminarViscosity never constructs it", "[solver][models]")
+{
+    const auto root = test::scratchCase("noViscosity");
+    test::CaseFiles files(smallTank());
+    files.text["system/controlDict"] += "endTime 0.002;\n";
+    files.write(root, test::makeTank(smallTank()));  // physicalProperties has no nu
+    auto run = test::runTool("mpsSolve", root);
+    INFO(run.log);
+    CHECK(run.exitCode == 0);
+    CHECK(run.log.find("Inactive models (not constructed): laminarViscosity frameAcceleration") !=
+          std::string::npos);
+
+    // Listing it constructs it, which then needs nu.
+    std::filesystem::remove_all(root);
+    files.text["constant/mpsModels"] = "models (gravity laminarViscosity);\n";
+    files.write(root, test::makeTank(smallTank()));
+    run = test::runTool("mpsSolve", root);
+    CHECK(run.exitCode == 1);
+    CHECK(run.log.find("nu") != std::string::npos);
+    std::filesystem::remove_all(root);
+}
