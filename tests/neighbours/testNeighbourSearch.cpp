@@ -164,6 +164,8 @@ TEST_CASE("Particles far outside the first bounds, and particle counts that chan
         auto grown = block;
         grown.push_back(block[3] + Vector(0.1 * l0, 0.2 * l0, 0));
         sequence.push_back(grown);  // particles added, the far ones back home
+        sequence.emplace_back();      // no particles at all
+        sequence.push_back(block);
 
         for (const std::string& name : cellStrategies) {
             auto search = NeighbourSearch::New(name, settings);
