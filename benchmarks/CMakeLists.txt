@@ -1,1 +1,2 @@
 add_subdirectory(neighbourSearch)
+add_subdirectory(solver)
