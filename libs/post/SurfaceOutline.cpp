@@ -2,6 +2,8 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <fstream>
 #include <iomanip>
 
@@ -175,6 +177,30 @@ void writeOutlineVtp(const SurfaceOutline& outline, const std::filesystem::path&
         << "    </Piece>\n"
         << "  </PolyData>\n"
         << "</VTKFile>\n";
+    checkWritten(out, file);
+}
+
+void writeOutlineSeries(const std::filesystem::path& folder)
+{
+    std::vector<std::pair<scalar, std::string>> entries;
+    for (const auto& item : std::filesystem::directory_iterator(folder)) {
+        const std::string name = item.path().filename().string();
+        scalar time = 0;
+        const auto [end, failure] = std::from_chars(name.data(), name.data() + name.size(), time);
+        if (failure == std::errc() && end == name.data() + name.size() &&
+            std::filesystem::exists(item.path() / "outline.vtp")) {
+            entries.emplace_back(time, name);
+        }
+    }
+    std::sort(entries.begin(), entries.end());
+    const auto file = folder / "outline.vtp.series";
+    auto out = openForWriting(file, 17);
+    out << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        out << "    { \"name\" : \"" << entries[k].second << "/outline.vtp\", \"time\" : "
+            << entries[k].first << " }" << (k + 1 < entries.size() ? "," : "") << '\n';
+    }
+    out << "  ]\n}\n";
     checkWritten(out, file);
 }
 

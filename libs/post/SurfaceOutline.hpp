@@ -36,4 +36,8 @@ void writeOutlineCsv(const SurfaceOutline& outline, const std::filesystem::path&
 // with a `chain` cell-data array.
 void writeOutlineVtp(const SurfaceOutline& outline, const std::filesystem::path& file, int precision);
 
+// `folder`/outline.vtp.series, the index ParaView opens as one animated data set: every
+// `folder`/<time>/outline.vtp present, by time (so earlier runs' outlines stay listed).
+void writeOutlineSeries(const std::filesystem::path& folder);
+
 } // namespace mps

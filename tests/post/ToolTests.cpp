@@ -182,6 +182,9 @@ TEST_CASE("mpsFreeSurface marks the surface, writes its outline and the surge fr
     CHECK_THAT(vtp, Catch::Contains("NumberOfVerts=\"0\" NumberOfLines=\"1\""));
     CHECK_THAT(vtp, Catch::Contains("<VTKFile type=\"PolyData\""));
 
+    CHECK_THAT(test::readText(root / "postProcessing/freeSurface/outline.vtp.series"),
+               Catch::Contains("{ \"name\" : \"0/outline.vtp\", \"time\" : 0 }"));
+
     const auto front = test::readLines(root / "postProcessing/freeSurface/0/surgeFront");
     REQUIRE(front.size() == 3);
     CHECK(front[1] == "# Time        front         height       ");

@@ -11,7 +11,8 @@
 //       the solver's own `freeSurface` field (flags of the predicted positions) intact and
 //       lets both methods be compared side by side;
 //     - writes the surface as an ordered outline (post/SurfaceOutline.hpp) to
-//       postProcessing/freeSurface/<time>/outline.csv and outline.vtp (points in 3D);
+//       postProcessing/freeSurface/<time>/outline.csv and outline.vtp (points in 3D),
+//       indexed by postProcessing/freeSurface/outline.vtp.series for ParaView;
 //     - appends the surge front and the column height at the left wall
 //       (post/SurgeFront.hpp) to postProcessing/freeSurface/<first time>/surgeFront
 //       (`# Time front height`, the probes layout).
@@ -119,6 +120,7 @@ int main(int argc, char* argv[])
                          " outline chains, front " + std::to_string(front.front) + " m, height " +
                          std::to_string(front.height) + " m");
         }
+        mps::writeOutlineSeries(output);
         mps::logInfo("End");
     });
 }
