@@ -53,17 +53,10 @@ public:
     void build(std::span<const Vector> positions, int dimension, scalar cellSize, scalar cutoff);
 
     std::size_t particleCount() const { return order_.size(); }
-    int dimension() const { return dimension_; }
-    scalar cellSize() const { return cellSize_; }
 
     // Sorted index -> particle index; particles of one cell are consecutive, in cell-number
     // order, and keep their relative order inside a cell.
     std::span<const std::uint32_t> order() const { return order_; }
-    std::int64_t cellOfSorted(std::size_t s) const { return sortedKeys_[s]; }
-
-    const std::vector<Run>& fullStencil() const { return full_; }
-    // The first run is the centre row from the centre cell on (offsets 0 .. reach).
-    const std::vector<Run>& upperStencil() const { return upper_; }
 
     // Number of sorted particles in cells numbered below key.
     std::size_t countBefore(std::int64_t key) const;
@@ -131,7 +124,7 @@ private:
     // Dense: cellStart_[k] is the first sorted particle of cell k, cellStart_[cellCount_] = n.
     std::vector<std::uint32_t> cellStart_;
     std::vector<Run> full_;
-    std::vector<Run> upper_;
+    std::vector<Run> upper_;  // the first run is the centre row from the centre cell on
 };
 
 // The particle order of a grid of cells of side cellSize (new index -> old index).

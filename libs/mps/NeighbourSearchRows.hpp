@@ -8,8 +8,8 @@
 //
 //       buildOwnRows          each particle finds all its partners itself (both directions):
 //                             a count pass, a prefix sum and a fill pass, in parallel over
-//                             particles with nothing shared (the search runs twice: cheaper
-//                             than buffering when each pair is measured from both sides)
+//                             particles with nothing shared (the search runs twice rather
+//                             than buffering what it finds)
 //       refineOwnRows         buildOwnRows from a full Verlet list
 //       SymmetricRowBuilder   each pair is found once, from its lower sorted index, kept in
 //                             the thread's pair buffer and written to both rows. Threads own
@@ -18,7 +18,8 @@
 //                             sorted indices the thread's stencils reach, so the fill pass
 //                             writes to disjoint places. Rows are: partners below in
 //                             ascending sorted order, then partners above in search order,
-//                             whatever the thread count.
+//                             whatever the thread count. buildSymmetricList makes the
+//                             neighbour list with it, buildSymmetricCandidates a Verlet list.
 //       CandidateRowBuilder   rows in sorted order (a Verlet list), appended by each thread to
 //                             its own buffer in one pass and then concatenated
 
