@@ -7,13 +7,8 @@ function(mps_add_application)
     target_link_libraries(${name} PRIVATE ${ARGN})
 endfunction()
 
-foreach(application
-        preProcessing/mpsGenerate
-        solvers/mpsSolve
-        postProcessing/mpsProbes
-        postProcessing/mpsFreeSurface
-        dataConversion/mpsToVTK)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${application}/CMakeLists.txt)
-        add_subdirectory(${application})
-    endif()
-endforeach()
+add_subdirectory(preProcessing/mpsGenerate)
+add_subdirectory(solvers/mpsSolve)
+add_subdirectory(postProcessing/mpsProbes)
+add_subdirectory(postProcessing/mpsFreeSurface)
+add_subdirectory(dataConversion/mpsToVTK)

@@ -1,1 +1,1 @@
-mps_add_application(mpsNumerics mpsCore)
+mps_add_application(mpsPost mpsNumerics mpsCore)

@@ -12,6 +12,7 @@
 #include "core/Application.hpp"
 #include "mps/FunctionObject.hpp"
 #include "mps/MpsSolver.hpp"
+#include "post/FunctionObjectAdapters.hpp"
 
 #include <iostream>
 
@@ -21,6 +22,7 @@ int main(int argc, char* argv[])
     return app.run(argc, argv, [](const mps::Arguments& args) {
         mps::FunctionObjectRegistry functionObjects;
         mps::addSolverFunctionObjects(functionObjects);
+        mps::registerPostProcessingFunctionObjects(functionObjects);
         mps::MpsSolver solver(args.simulationCase(), functionObjects, std::cout);
         solver.run();
     });
