@@ -1,5 +1,7 @@
 #include "mps/PressureSolver.hpp"
 
+#include "mps/Parallel.hpp"
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/KLUSupport>
@@ -37,6 +39,10 @@ public:
 
     SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x) override
     {
+        // Eigen runs its sparse products on OpenMP threads; below the threshold the
+        // barriers cost more than they save (measured on the 7200-particle dam break on two
+        // shared cores: the solve took 17x longer on two threads than on one).
+        Eigen::setNbThreads(A.rows() >= parallelThreshold ? 0 : 1);
         solver_.compute(A);
         if (solver_.info() != Eigen::Success) {
             return {0, relativeResidual(A, b, x), false};
