@@ -3,8 +3,8 @@
 // mps::Error that names the line (dictionaries) or the file (field files). A crash or a
 // sanitizer report (MPS_SANITIZE builds) fails the program itself.
 //
-// Reproducers of hangs (crashes/timeout-*) would stall the suite while the reader still
-// hangs on them, so they are replayed only on request: `test_fuzz [hang]`.
+// Reproducers of hangs (crashes/timeout-*): macros that double what they copy at every
+// level. The reader bounds what macros may copy in one read, so they are rejected at once.
 
 #include "ReaderChecks.hpp"
 #include "ScratchFolder.hpp"
@@ -97,12 +97,15 @@ TEST_CASE("Every dictionary seed and reproducer is read or rejected with a line"
     CHECK(accepted >= 30);
 }
 
-TEST_CASE("Dictionaries that made the reader hang are rejected in time", "[.][hang][fuzz][dictionary]")
+TEST_CASE("Dictionaries that made the reader hang are rejected in time", "[hang][fuzz][dictionary]")
 {
     const fuzz::ScratchFolder scratch("mpsReplayDictionaryHangs");
     const std::string fileName = (scratch.path() / "dictionary").string();
-    for (const fs::path& input : inputsOf("dictionary", Inputs::hangs)) {
-        replayDictionary(input, fileName);
+    const auto inputs = inputsOf("dictionary", Inputs::hangs);
+    REQUIRE(inputs.size() == 2);
+    for (const fs::path& input : inputs) {
+        INFO("input: " << input.string());
+        CHECK(replayDictionary(input, fileName) == fuzz::Outcome::rejected);
     }
 }
 
