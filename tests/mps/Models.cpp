@@ -106,6 +106,25 @@ TEST_CASE("shifting pushes close particles apart by (r0 - r)/2 each, walls stay"
     CHECK(q.position()[1].x() == 0.5);
 }
 
+TEST_CASE("shifting leaves velocities alone unless correctVelocity asks for dr/dt", "[models][shifting]")
+{
+    const Case dummyCase(std::filesystem::temp_directory_path());
+    const scalar dt = 0.01;
+    for (const bool correct : {false, true}) {
+        const Dictionary coeffs = Dictionary::parse(
+            std::string("r0 0.99; correctVelocity ") + (correct ? "yes;" : "no;"), "shiftingCoeffs");
+        Shifting shifting(ModelSetup{dummyCase, coeffs, kernel});
+        ParticleFields p = twoParticles(Vector(0.5, 0, 0), Vector(0, 1, 0), Vector::Zero(), 0);
+        const NeighbourList list = test::bruteForceNeighbours(p.position(), 4.0);
+        StepContext context{kernel, p, list, 0, dt, 0};
+        shifting.shift(context);
+        // The shift of particle 0 is -(0.99 - 0.5)/2 = -0.245 along x.
+        CHECK(p.U()[0].x() == Approx(correct ? -0.245 / dt : 0).margin(1e-12));
+        CHECK(p.U()[0].y() == Approx(1));
+        CHECK(p.U()[1].x() == Approx(correct ? 0.245 / dt : 0).margin(1e-12));
+    }
+}
+
 TEST_CASE("frame acceleration from a sine and from a table of the same motion", "[models][frame]")
 {
     const ScratchCase scratch("frame");

@@ -5,9 +5,10 @@
 namespace mps {
 
 Shifting::Shifting(const ModelSetup& setup)
-    : r0_(setup.coeffs.getOrDefault<scalar>("r0", 0.99) * setup.kernel.l0)
+    : r0_(setup.coeffs.getOrDefault<scalar>("r0", 0.99) * setup.kernel.l0),
+      correctVelocity_(setup.coeffs.getOrDefault<bool>("correctVelocity", false))
 {
-    setup.coeffs.checkKeywords({"r0"});
+    setup.coeffs.checkKeywords({"r0", "correctVelocity"});
     if (!(r0_ > 0) || r0_ > setup.kernel.maxRadius()) {
         throw setup.coeffs.error("r0", "r0 must be positive and within the largest support "
                                        "radius (in units of l0)");
@@ -42,8 +43,11 @@ void Shifting::shift(StepContext& context)
         }
         change_[i] = dr;
     }
+    auto& u = context.particles.U();
+    const scalar rate = correctVelocity_ ? 1 / context.deltaT : 0;
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         x[i] += change_[i];
+        u[i] += rate * change_[i];
     }
 }
 
