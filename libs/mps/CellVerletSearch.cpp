@@ -3,49 +3,22 @@
 namespace mps {
 
 CellVerletSearch::CellVerletSearch(const NeighbourSearchSettings& settings)
-    : NeighbourSearch(settings), skin_(settings.dimension, settings.skin)
+    : VerletListSearch(settings, (settings.radius + settings.skin) * (1 + candidateCutoffMargin))
 {
     checkSettings("cellVerlet", settings, false, true);
 }
 
-void CellVerletSearch::update(std::span<const Vector> positions)
+void CellVerletSearch::findCandidates(scalar cutoff)
 {
-    ++statistics_.updates;
-    bool rebuild = false;
-    {
-        // The displacement check is part of every refinement's cost.
-        NeighbourSearchTimer timer(statistics_.listBuild, false);
-        rebuild = skin_.exceeded(positions);
-    }
     if (settings_.dimension == 2) {
-        if (rebuild) {
-            buildCandidates<2>(positions);
-        }
-        refine<2>(positions);
+        findCandidatesIn<2>(cutoff);
     } else {
-        if (rebuild) {
-            buildCandidates<3>(positions);
-        }
-        refine<3>(positions);
+        findCandidatesIn<3>(cutoff);
     }
 }
 
-std::vector<std::size_t> CellVerletSearch::cellOrder(std::span<const Vector> positions) const
+template <int Dim> void CellVerletSearch::findCandidatesIn(scalar cutoff)
 {
-    const scalar cutoff = settings_.radius + settings_.skin;
-    return cellGridOrder(positions, settings_.dimension, cutoff * (1 + cellSizeMargin));
-}
-
-template <int Dim>
-void CellVerletSearch::buildCandidates(std::span<const Vector> positions)
-{
-    const scalar cutoff = (settings_.radius + settings_.skin) * (1 + candidateCutoffMargin);
-    {
-        NeighbourSearchTimer timer(statistics_.cellBuild);
-        grid_.build(positions, Dim, cutoff * (1 + cellSizeMargin), cutoff);
-        neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
-    }
-    NeighbourSearchTimer timer(statistics_.verletBuild);
     const scalar cutoff2 = cutoff * cutoff;
     const scalar* x = sorted_.data();
     candidateBuilder_.build(grid_.particleCount(), candidateOffsets_, candidates_,
@@ -56,16 +29,6 @@ void CellVerletSearch::buildCandidates(std::span<const Vector> positions)
             }
         });
     });
-    skin_.reset(positions);
-}
-
-template <int Dim>
-void CellVerletSearch::refine(std::span<const Vector> positions)
-{
-    NeighbourSearchTimer timer(statistics_.listBuild);
-    neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
-    neighbourRows::refineOwnRows<Dim>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_,
-                                      settings_.radius * settings_.radius);
 }
 
 } // namespace mps

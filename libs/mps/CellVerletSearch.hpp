@@ -10,33 +10,19 @@
 //     neighbourSearch  cellVerlet;
 //     neighbourSearchCoeffs { skin 1; }   // in units of l0
 
-#include "mps/CellGrid.hpp"
-#include "mps/NeighbourSearch.hpp"
 #include "mps/NeighbourSearchRows.hpp"
-#include "mps/NeighbourSearchSkin.hpp"
-
-#include <cstdint>
-#include <vector>
+#include "mps/VerletListSearch.hpp"
 
 namespace mps {
 
-class CellVerletSearch final : public NeighbourSearch {
+class CellVerletSearch final : public VerletListSearch {
 public:
     explicit CellVerletSearch(const NeighbourSearchSettings& settings);
 
-    void update(std::span<const Vector> positions) override;
-    std::vector<std::size_t> cellOrder(std::span<const Vector> positions) const override;
-
 private:
-    template <int Dim> void buildCandidates(std::span<const Vector> positions);
-    template <int Dim> void refine(std::span<const Vector> positions);
+    void findCandidates(scalar cutoff) override;
+    template <int Dim> void findCandidatesIn(scalar cutoff);
 
-    NeighbourSearchSkin skin_;
-    CellGrid grid_;
-    std::vector<scalar> sorted_;  // positions in the cell order of the last build
-    // Candidates of each sorted particle (both directions), in sorted indices.
-    std::vector<std::size_t> candidateOffsets_;
-    std::vector<std::uint32_t> candidates_;
     neighbourRows::CandidateRowBuilder candidateBuilder_;
 };
 
