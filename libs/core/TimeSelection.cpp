@@ -161,4 +161,18 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& availab
     return result;
 }
 
+std::vector<TimeDirectory> selectCaseTimes(const Case& simulationCase, const TimeSelectionOptions& options)
+{
+    const auto available = simulationCase.times();
+    if (available.empty()) {
+        throw Error("no time folders in case " + simulationCase.root().string());
+    }
+    auto selected = selectTimes(available, options);
+    if (selected.empty()) {
+        throw Error("no time folder of case " + simulationCase.root().string() +
+                    " matches the time selection");
+    }
+    return selected;
+}
+
 } // namespace mps

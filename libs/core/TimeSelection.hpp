@@ -21,4 +21,8 @@ struct TimeSelectionOptions {
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& available,
                                        const TimeSelectionOptions& options);
 
+// The case's time folders chosen by `options`, as the post-processing tools take them: a
+// case without time folders, or a selection that leaves none, is an error naming the case.
+std::vector<TimeDirectory> selectCaseTimes(const Case& simulationCase, const TimeSelectionOptions& options);
+
 } // namespace mps

@@ -2,7 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 using namespace mps;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -86,4 +89,22 @@ TEST_CASE("malformed -time arguments", "[TimeSelection]")
     CHECK_THROWS_WITH(select({.time = "0.5:0.2"}),
                       "-time '0.5:0.2': the range '0.5:0.2' is empty (its start is after its end)");
     CHECK_THROWS_WITH(select({.time = " , "}), "-time ' , ': no time or range given");
+}
+
+TEST_CASE("selectCaseTimes names the case when it has no time folder or none is selected", "[TimeSelection]")
+{
+    const fs::path root = fs::temp_directory_path() / "mpsSelectCaseTimes";
+    fs::remove_all(root);
+    fs::create_directories(root / "system");
+    const Case simulationCase(root);
+    CHECK_THROWS_WITH(selectCaseTimes(simulationCase, {}), "no time folders in case " + root.string());
+
+    fs::create_directories(root / "0");
+    fs::create_directories(root / "0.5");
+    CHECK_THROWS_WITH(selectCaseTimes(simulationCase, {.time = ":0.1", .noZero = true}),
+                      "no time folder of case " + root.string() + " matches the time selection");
+    const auto latest = selectCaseTimes(simulationCase, {.time = "", .latestTime = true});
+    REQUIRE(latest.size() == 1);
+    CHECK(latest[0].name == "0.5");
+    fs::remove_all(root);
 }

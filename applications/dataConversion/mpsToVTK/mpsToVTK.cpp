@@ -68,15 +68,7 @@ int main(int argc, char* argv[])
         }
         options.format = args.has("ascii") ? mps::VtkFormat::ascii : mps::VtkFormat::binary;
 
-        const auto available = simulationCase.times();
-        if (available.empty()) {
-            throw mps::Error("no time folders in case " + simulationCase.root().string());
-        }
-        const auto selected = mps::selectTimes(available, args.times());
-        if (selected.empty()) {
-            throw mps::Error("no time folder of case " + simulationCase.root().string() +
-                             " matches the time selection");
-        }
+        const auto selected = mps::selectCaseTimes(simulationCase, args.times());
 
         mps::CaseToVtk(simulationCase, options).convert(selected);
     });

@@ -76,15 +76,7 @@ int main(int argc, char* argv[])
         const auto control = mps::ControlDict::read(simulationCase);
         const mps::TimeFolderWriteOptions writeOptions{control.writeFormat, control.writePrecision};
 
-        const auto available = simulationCase.times();
-        if (available.empty()) {
-            throw mps::Error("no time folders in case " + simulationCase.root().string());
-        }
-        const auto selected = mps::selectTimes(available, args.times());
-        if (selected.empty()) {
-            throw mps::Error("no time folder of case " + simulationCase.root().string() +
-                             " matches the time selection");
-        }
+        const auto selected = mps::selectCaseTimes(simulationCase, args.times());
         const std::string method = mps::name(schemes.freeSurface.scheme);
         const std::string fieldName = "freeSurface_" + method;
         mps::logInfo("Free surface by " + method + ", written as the field " + fieldName);

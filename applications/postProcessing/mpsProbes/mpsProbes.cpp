@@ -58,15 +58,7 @@ int main(int argc, char* argv[])
         const mps::Case& simulationCase = args.simulationCase();
         const auto functions = readFunctions(args, simulationCase);
 
-        const auto available = simulationCase.times();
-        if (available.empty()) {
-            throw mps::Error("no time folders in case " + simulationCase.root().string());
-        }
-        const auto selected = mps::selectTimes(available, args.times());
-        if (selected.empty()) {
-            throw mps::Error("no time folder of case " + simulationCase.root().string() +
-                             " matches the time selection");
-        }
+        const auto selected = mps::selectCaseTimes(simulationCase, args.times());
 
         // Types only the solver knows run inside mpsSolve; anything else unknown is fatal.
         mps::FunctionObjectRegistry solverTypes;
