@@ -2,13 +2,12 @@
 // the text back gives the same tree and bit-identical scalars.
 
 #include "core/Application.hpp"
+#include "core/AtomicFile.hpp"
 #include "core/Dictionary.hpp"
 #include "core/DictionaryTokenizer.hpp"
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -222,24 +221,7 @@ void Dictionary::writeFile(const fs::path& file, const std::string& className, c
     text += "\n";
     text += foamFileFooter;
 
-    // Written beside the target and renamed over it, so a reader never sees half a file.
-    const fs::path temporary = file.string() + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw Error("cannot write dictionary file '" + file.string() + "'");
-        }
-    }
-    std::error_code ec;
-    fs::rename(temporary, file, ec);
-    if (ec) {
-        fs::remove(temporary, ec);
-        throw Error("cannot write dictionary file '" + file.string() + "': " + ec.message());
-    }
+    writeFileAtomically(file, text, "dictionary file");
 }
 
 std::string foamFileHeader(const std::string& format, const std::string& className, const std::string& objectName,

@@ -1,7 +1,8 @@
 #include "vtk/TimeSeriesIndex.hpp"
 
+#include "core/AtomicFile.hpp"
+
 #include "core/Error.hpp"
-#include "vtk/VtuFile.hpp"
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -56,30 +57,6 @@ std::string xmlQuoted(const std::string& text)
         }
     }
     return quoted + '"';
-}
-
-// Beside the final file, then renamed, so ParaView never reads a half-written index.
-void writeAtomically(const std::filesystem::path& file, const std::string& text)
-{
-    const auto temporary = temporaryPath(file);
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw Error("cannot write " + file.string());
-        }
-    }
-    std::error_code failed;
-    std::filesystem::rename(temporary, file, failed);
-    if (failed) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error("cannot rename " + temporary.string() + " to " + file.string() + ": " +
-                    failed.message());
-    }
 }
 
 } // namespace
@@ -174,7 +151,7 @@ void TimeSeriesIndex::write() const
                << ", \"time\" : " << roundTripNumber(entries_[i].time) << " }";
     }
     series << "\n  ]\n}\n";
-    writeAtomically(seriesFile(), series.str());
+    writeFileAtomically(seriesFile(), series.str(), "VTK series index");
 
     std::ostringstream pvd;
     pvd << "<?xml version=\"1.0\"?>\n"
@@ -185,7 +162,7 @@ void TimeSeriesIndex::write() const
             << "\" group=\"\" part=\"0\" file=" << xmlQuoted(entry.file) << "/>\n";
     }
     pvd << "  </Collection>\n</VTKFile>\n";
-    writeAtomically(pvdFile(), pvd.str());
+    writeFileAtomically(pvdFile(), pvd.str(), "VTK collection");
 }
 
 } // namespace mps

@@ -1,5 +1,6 @@
 #include "vtk/VtuFile.hpp"
 
+#include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 
 #include <vtkSmartPointer.h>
@@ -10,18 +11,9 @@
 
 namespace mps {
 
-std::filesystem::path temporaryPath(const std::filesystem::path& file)
-{
-    // Appending rather than "." + name: g++ 12 warns falsely (-Wrestrict) on the latter.
-    std::string hidden = ".";
-    hidden += file.filename().string();
-    hidden += ".tmp";
-    return file.parent_path() / hidden;
-}
-
 void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkFormat format)
 {
-    const auto temporary = temporaryPath(file);
+    const auto temporary = temporaryPathFor(file);
     auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
     writer->SetInputData(&grid);
     writer->SetFileName(temporary.c_str());
@@ -41,14 +33,7 @@ void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkF
         std::filesystem::remove(temporary, ignored);
         throw Error("cannot write VTK file " + file.string());
     }
-    std::error_code failed;
-    std::filesystem::rename(temporary, file, failed);
-    if (failed) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error("cannot rename " + temporary.string() + " to " + file.string() + ": " +
-                    failed.message());
-    }
+    moveIntoPlace(temporary, file);
 }
 
 } // namespace mps

@@ -21,8 +21,4 @@ enum class VtkFormat { binary, ascii };
 // Throws an Error naming the file when it cannot be written.
 void writeVtu(vtkUnstructuredGrid& grid, const std::filesystem::path& file, VtkFormat format);
 
-// The hidden name a file is written under before it is renamed into place:
-// VTK/damBreak_100.vtu -> VTK/.damBreak_100.vtu.tmp
-std::filesystem::path temporaryPath(const std::filesystem::path& file);
-
 } // namespace mps

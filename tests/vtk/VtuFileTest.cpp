@@ -8,6 +8,8 @@
 
 #include <vtkObject.h>
 
+#include "core/AtomicFile.hpp"
+
 #include <catch2/catch.hpp>
 
 using namespace mps;
@@ -15,7 +17,7 @@ namespace fs = std::filesystem;
 
 TEST_CASE("a .vtu is written under a hidden name and renamed", "[vtk][vtu]")
 {
-    CHECK(temporaryPath("case/VTK/tank_3.vtu") == fs::path("case/VTK/.tank_3.vtu.tmp"));
+    CHECK(temporaryPathFor("case/VTK/tank_3.vtu") == fs::path("case/VTK/.tank_3.vtu.tmp"));
 
     test::TemporaryCase scratch("tank");
     const auto particles = test::sampleParticles(12, 4);
