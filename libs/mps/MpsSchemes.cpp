@@ -44,7 +44,7 @@ bool Box::contains(const Vector& x, int dimension) const
 
 MpsSchemes MpsSchemes::read(const Dictionary& dict)
 {
-    dict.checkKeywords({"supportRadii", "gradient", "freeSurface", "freeSurfaceCoeffs",
+    dict.checkKeywords({"supportRadii", "gradient", "freeSurface", "gradientCorrection", "freeSurfaceCoeffs",
                         "wallBoundary", "densityErrorCompensation", "clampNegativePressure", "pressureEquation",
                         "neighbourSearch",
                         "neighbourSearchCoeffs", "domain"});
@@ -59,6 +59,7 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
                          "standard"
                      ? GradientScheme::standard
                      : GradientScheme::minimumPressure;
+    s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", false);
     s.freeSurface.scheme =
         dict.getWord("freeSurface", {"numberDensity", "coveredCircle"}, "coveredCircle") ==
                 "numberDensity"
@@ -86,7 +87,8 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
     s.densityErrorCompensation = dict.getOrDefault<bool>("densityErrorCompensation", true);
     s.clampNegativePressure = dict.getOrDefault<bool>("clampNegativePressure", true);
     if (const Dictionary* equation = dict.findDict("pressureEquation")) {
-        equation->checkKeywords({"relaxation", "compressibility"});
+        equation->checkKeywords({"relaxation", "compressibility", "divergenceSource"});
+        s.divergenceSource = equation->getOrDefault<bool>("divergenceSource", false);
         s.sourceRelaxation = positive(*equation, "relaxation", s.sourceRelaxation);
         s.compressibility = equation->getOrDefault<scalar>("compressibility", s.compressibility);
         if (s.sourceRelaxation > 1 || s.compressibility < 0) {

@@ -8,6 +8,11 @@
 //     tensile instability of the `standard` form (p_j - p_i) cannot clump particles in
 //     violent flows; `standard` is the plain operator, exact for linear fields.
 //
+//     gradientCorrection: `yes` multiplies the gradient by Khayyer & Gotoh's (2011) corrective
+//     matrix, making it exact for linear fields on one-sided neighbourhoods: the top row of
+//     still water is then carried by rho g instead of about half of it. Off by default (the
+//     paper's operator); it costs a 2x2 inverse per particle.
+//
 //     freeSurface: `numberDensity` flags n*_i < beta n0; `coveredCircle` (default, the
 //     paper's simplified Koh, Gao & Luo 2012 test) puts a circle of radius circleRadius
 //     around the particle, discretised by `points` points, and flags the particle when a
@@ -18,7 +23,9 @@
 //
 //     wallBoundary: `neumann` (default, the paper's) gives the single wall layer the
 //     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
-//     dummies take no part. `dummyParticles` is the standard treatment: wall particles
+//     dummies take no part. A wall particle whose nearest fluid particle is on the free
+//     surface is dry: p = 0, like the surface (extrapolated upwards from p_f = 0 it would
+//     be negative and suck the water line towards the wall). `dummyParticles` is the standard treatment: wall particles
 //     solve the pressure equation, dummy layers only count in number density.
 //
 //     clampNegativePressure: `yes` (default) sets negative pressures from the solve to zero,
@@ -36,6 +43,13 @@
 //     any number-density error into a pressure pulse; relaxing it lets the compression
 //     build up over several steps, and the compressibility term makes the matrix
 //     diagonally dominant. gamma = 1, alpha = 0 is the bare equation of the paper.
+//     `divergenceSource yes` adds the projection's velocity-divergence source (rho/dt) div u*
+//     (Tanaka & Masunaga's mixed source, used with a small relaxation such as 0.01) and
+//     writes the Neumann wall rows in the same projection form,
+//     p_w - p_f = (rho/dt) (u*_f - u_w).(r_w - r_f); walls then stay out of div u*. The
+//     centred divergence, like n*, does not see rows moving against each other, but unlike
+//     n* it is zero for a fluid at rest whatever its neighbourhood, so surface and wall
+//     truncation no longer drive pressure. Off by default (the paper's source).
 //
 //     domain: particles leaving it are removed and counted. Default: the lattice bounds
 //     enlarged on every side by 10% of their largest extent plus 4 l0 (room for splashes
@@ -44,12 +58,13 @@
 // Usage
 //     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 4.0; } // in l0
 //     gradient                  minimumPressure;   // standard | minimumPressure
+//     gradientCorrection        no;
 //     freeSurface               coveredCircle;     // numberDensity | coveredCircle
 //     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
 //     wallBoundary              neumann;           // neumann | dummyParticles
 //     densityErrorCompensation  yes;
 //     clampNegativePressure     yes;
-//     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; }
+//     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; divergenceSource no; }
 //     neighbourSearch           smallCellVerlet;
 //     neighbourSearchCoeffs     { skin 0.5; }      // in l0
 //     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); }   // optional
@@ -84,12 +99,14 @@ struct Box {
 struct MpsSchemes {
     SupportRadii radii;
     GradientScheme gradient = GradientScheme::minimumPressure;
+    bool gradientCorrection = false;  // Khayyer & Gotoh corrective matrix
     FreeSurfaceSettings freeSurface;
     WallBoundary wallBoundary = WallBoundary::neumann;
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;
     scalar sourceRelaxation = 0.2;
     scalar compressibility = 0.45e-9;  // 1/Pa
+    bool divergenceSource = false;
     std::string neighbourSearch = "smallCellVerlet";
     scalar skin = 0.5;  // in l0
     std::optional<Box> domain;

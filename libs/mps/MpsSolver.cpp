@@ -191,7 +191,8 @@ void MpsSolver::logSetup()
       << kernel_.n0 << "), gradient " << schemes_.radii.gradient << ", laplacian "
       << schemes_.radii.laplacian << " (n0 " << kernel_.n0Laplacian << ", lambda/l0^2 "
       << kernel_.lambdaLaplacian / (kernel_.l0 * kernel_.l0) << ")\n";
-    s << "Schemes: gradient " << name(schemes_.gradient) << ", freeSurface "
+    s << "Schemes: gradient " << name(schemes_.gradient)
+      << (schemes_.gradientCorrection ? " (corrective matrix)" : "") << ", freeSurface "
       << name(schemes_.freeSurface.scheme) << ", wallBoundary " << name(schemes_.wallBoundary)
       << ", densityErrorCompensation " << (schemes_.densityErrorCompensation ? "yes" : "no")
       << ", clampNegativePressure " << (schemes_.clampNegativePressure ? "yes" : "no")
@@ -409,8 +410,20 @@ void MpsSolver::advance(scalar dt)
             densityErrorCompensation(nCurrent_, previous, kernel_.n0, rho_, dt, compensation_);
             compensation = compensation_;
         }
+        std::span<const scalar> velocityDivergence;
+        if (schemes_.divergenceSource) {
+            velocityDivergence_.resize(count);
+            // Neumann rows carry the wall's share of the projection, so walls stay out of div u*.
+            const bool neumann = schemes_.wallBoundary == WallBoundary::neumann;
+            divergence(list, kernel_, particles_.position(), particles_.U(),
+                       neumann ? fluidMask_ : interactingMask_, fluidMask_, velocityDivergence_);
+            velocityDivergence = velocityDivergence_;
+        }
         const PressureEquationInput input{list, particles_.position(), particles_.type(), nStar_,
-                                          freeSurface_, compensation, rho_, dt,
+                                          freeSurface_, compensation, velocityDivergence,
+                                          schemes_.divergenceSource ? std::span<const Vector>(particles_.U())
+                                                                    : std::span<const Vector>(),
+                                          rho_, dt,
                                           schemes_.sourceRelaxation, schemes_.compressibility,
                                           bodyForce - wallAcceleration_};
         assemblePressureSystem(kernel_, schemes_.wallBoundary, input, system_);
@@ -445,9 +458,9 @@ void MpsSolver::advance(scalar dt)
         const auto scope = timers_.measure(TimedStage::correction);
         minimumMask_.resize(count);
         for (std::size_t i = 0; i < count; ++i) {
-            minimumMask_[i] = interactingMask_[i] && !freeSurface_[i];
+            minimumMask_[i] = interactingMask_[i] && system_.unknownOf[i] >= 0;
         }
-        correct(particles_, list, kernel_, schemes_.gradient, rho_, dt, startPositions_,
+        correct(particles_, list, kernel_, schemes_.gradient, schemes_.gradientCorrection, rho_, dt, startPositions_,
                 interactingMask_, minimumMask_, fluidMask_, pressureGradient_);
     }
     if (!models_->at(Stage::shifting).empty()) {

@@ -2,7 +2,10 @@
 
 #include "mps/Parallel.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
+#include <cmath>
 
 namespace mps {
 
@@ -22,9 +25,35 @@ void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask, std
     }
 }
 
+namespace {
+
+// Khayyer & Gotoh's corrective matrix: the inverse of sum_j w r_ij r_ij^T / r_ij^2 over the
+// first `dimension` components, which makes the gradient exact for linear fields in any
+// neighbourhood. False when the neighbourhood is too thin to invert (a lone splash particle,
+// a single row): the uncorrected operator is used there.
+bool invertMoment(const Eigen::Matrix3d& moment, int dimension, Eigen::Matrix3d& inverse)
+{
+    inverse.setZero();
+    if (dimension == 2) {
+        const Eigen::Matrix2d m = moment.topLeftCorner<2, 2>();
+        if (!(m.determinant() > 1e-3 * m.trace() * m.trace())) {
+            return false;
+        }
+        inverse.topLeftCorner<2, 2>() = m.inverse();
+        return true;
+    }
+    if (!(moment.determinant() > 1e-3 * std::pow(moment.trace(), 3))) {
+        return false;
+    }
+    inverse = moment.inverse();
+    return true;
+}
+
+} // namespace
+
 void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
-              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
-              Mask minimumMask, Mask targetMask, std::span<Vector> result)
+              bool correctiveMatrix, std::span<const Vector> positions, std::span<const scalar> phi,
+              Mask neighbourMask, Mask minimumMask, Mask targetMask, std::span<Vector> result)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
@@ -45,12 +74,41 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, Gradient
             }
         }
         Vector sum = Vector::Zero();
+        Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
             const auto j = list.indices[k];
             const scalar r = list.distances[k];
             if (r < re && neighbourMask[j]) {
                 const scalar w = re / r - 1;
-                sum += ((phi[j] - reference) * w / (r * r)) * (positions[j] - positions[i]);
+                const Vector rij = positions[j] - positions[i];
+                sum += ((phi[j] - reference) * w / (r * r)) * rij;
+                if (correctiveMatrix) {
+                    moment += (w / (r * r)) * rij * rij.transpose();
+                }
+            }
+        }
+        Eigen::Matrix3d inverse;
+        result[i] = correctiveMatrix && invertMoment(moment, kernel.dimension, inverse) ? Vector(inverse * sum)
+                                                                                        : Vector(factor * sum);
+    }
+}
+
+void divergence(const NeighbourList& list, const KernelConstants& kernel, std::span<const Vector> positions,
+                std::span<const Vector> u, Mask neighbourMask, Mask targetMask, std::span<scalar> result)
+{
+    const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
+    const scalar re = kernel.reGradient;
+    const scalar factor = kernel.dimension / kernel.n0Gradient;
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        scalar sum = 0;
+        if (targetMask[i]) {
+            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                const auto j = list.indices[k];
+                const scalar r = list.distances[k];
+                if (r < re && neighbourMask[j]) {
+                    sum += (re / r - 1) / (r * r) * (u[j] - u[i]).dot(positions[j] - positions[i]);
+                }
             }
         }
         result[i] = factor * sum;

@@ -5,7 +5,11 @@
 //       number density  n_i = sum_j w(r_ij)
 //       gradient        <grad phi>_i = d/n0 sum_j (phi_j - phi_i) (r_j - r_i) w / r_ij^2
 //                       (minimumPressure: phi_i replaced by min(phi_i, min_j phi_j), the
-//                       minimum taken over the neighbours in `minimumMask`)
+//                       minimum taken over the neighbours in `minimumMask`, in the solver
+//                       those whose pressure was solved, not set to 0 as surface or dry wall); with
+//                       `correctiveMatrix` the sum is multiplied by the inverse of
+//                       sum_j w r_ij r_ij^T / r_ij^2 instead of d/n0 (Khayyer & Gotoh 2011),
+//                       exact for linear fields in any neighbourhood, one-sided included
 //       Laplacian       <lap phi>_i = 2d/(n0 lambda) sum_j (phi_j - phi_i) w
 //     `neighbourMask` says which particles take part as neighbours j (e.g. not dummies);
 //     `targetMask` says for which particles i the operator is evaluated (others get 0).
@@ -27,8 +31,12 @@ void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask,
                    std::span<scalar> n);
 
 void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
-              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
-              Mask minimumMask, Mask targetMask, std::span<Vector> result);
+              bool correctiveMatrix, std::span<const Vector> positions, std::span<const scalar> phi,
+              Mask neighbourMask, Mask minimumMask, Mask targetMask, std::span<Vector> result);
+
+// <div u>_i = d/n0 sum_j (u_j - u_i).(r_j - r_i) w / r_ij^2, over the gradient's radius.
+void divergence(const NeighbourList& list, const KernelConstants& kernel, std::span<const Vector> positions,
+                std::span<const Vector> u, Mask neighbourMask, Mask targetMask, std::span<scalar> result);
 
 void laplacian(const NeighbourList& list, const KernelConstants& kernel,
                std::span<const scalar> phi, Mask neighbourMask, Mask targetMask,

@@ -67,7 +67,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
         } else if (type == wall) {
             if (neumann) {
                 partner[i] = nearestFluid(list, in.types, i);
-                solved = partner[i] >= 0;
+                solved = partner[i] >= 0 && !in.freeSurface[partner[i]];
             } else {
                 solved = !in.freeSurface[i];
             }
@@ -130,7 +130,10 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
             if (isNeumannRow(i)) {
                 const auto f = static_cast<std::size_t>(partner[i]);
                 diagonal = wallRowScale;
-                source = wallRowScale * in.rho * in.wallForce.dot(in.positions[i] - in.positions[f]);
+                source = in.velocities.empty()
+                             ? wallRowScale * in.rho * in.wallForce.dot(in.positions[i] - in.positions[f])
+                             : wallRowScale * in.rho / in.deltaT *
+                                   (in.velocities[f] - in.velocities[i]).dot(in.positions[i] - in.positions[f]);
                 if (system.unknownOf[f] >= 0) {
                     entries.emplace_back(static_cast<int>(system.unknownOf[f]), -wallRowScale);
                 }
@@ -151,6 +154,9 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
                 source = sourceFactor * (kernel.n0 - in.numberDensity[i]);
                 if (!in.compensation.empty()) {
                     source += in.compensation[i];
+                }
+                if (!in.velocityDivergence.empty()) {
+                    source += in.rho / in.deltaT * in.velocityDivergence[i];
                 }
             }
             entries.emplace_back(static_cast<int>(row), diagonal);

@@ -11,7 +11,10 @@
 //                           p_w - p_f = rho (f - a_wall).(r_w - r_f)
 //                       (f: body force per unit mass; a_wall: the wall's acceleration of the
 //                       last step). Dummies take no part. The wall rows are not symmetric.
-//                       A wall particle with no fluid neighbour keeps p = 0.
+//                       A wall particle with no fluid neighbour, or whose nearest fluid
+//                       particle is on the free surface (a dry wall), keeps p = 0. With
+//                       the divergence source the rows take the projection form
+//                       p_w - p_f = (rho/dt) (u*_f - u_w).(r_w - r_f).
 //       dummyParticles  wall particles solve the Poisson equation like fluid particles
 //                       (and are tested for the free surface); dummies only count in the
 //                       number density. The matrix is symmetric.
@@ -37,6 +40,8 @@ struct PressureEquationInput {
     std::span<const scalar> numberDensity;  // n*, radius reNumberDensity
     std::span<const std::uint8_t> freeSurface;
     std::span<const scalar> compensation;   // ECS_i, or empty when switched off
+    std::span<const scalar> velocityDivergence;  // div u*: (rho/dt) div u* joins the source; or empty
+    std::span<const Vector> velocities;          // u*, for the projection form of the Neumann rows
     scalar rho = 1000;
     scalar deltaT = 0;
     scalar sourceRelaxation = 1;  // gamma on rho (n0 - n*)/(n0 dt^2)

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace mps;
 
 TEST_CASE("n0 and lambda of the 2D lattice match the published values", "[kernel]")
@@ -41,13 +43,13 @@ TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^
         quadratic[i] = x[i].squaredNorm();
     }
     std::vector<Vector> grad(x.size());
-    gradient(list, kernel, GradientScheme::standard, x, linear, all, all, all, grad);
+    gradient(list, kernel, GradientScheme::standard, false, x, linear, all, all, all, grad);
     CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));
     CHECK(grad[centre].y() == Approx(slope.y()).epsilon(1e-10));
 
     // The minimum-pressure variant shifts phi_i by a constant, whose contributions cancel
     // on a symmetric neighbourhood: exact here too, but not next to the edge.
-    gradient(list, kernel, GradientScheme::minimumPressure, x, linear, all, all, all, grad);
+    gradient(list, kernel, GradientScheme::minimumPressure, false, x, linear, all, all, all, grad);
     CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));
     const std::size_t edge = 7;  // bottom row, no neighbours below
     CHECK(std::abs(grad[edge].y() - slope.y()) > 1.0);
@@ -60,4 +62,58 @@ TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^
     numberDensity(list, kernel.reNumberDensity, all, n);
     CHECK(n[centre] == Approx(kernel.n0).epsilon(1e-12));
     CHECK(n[0] < 0.5 * kernel.n0);  // a corner has a quarter of the neighbourhood
+}
+
+TEST_CASE("the corrective matrix makes the gradient exact on a one-sided neighbourhood",
+          "[operators]")
+{
+    const scalar l0 = 0.01;
+    const auto x = test::squareLattice(15, 15, l0);
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    // Hydrostatic pressure, zero on the top row: the top row's neighbours all lie below it.
+    const scalar rhoG = 9810;
+    const scalar top = x.back().y();
+    std::vector<scalar> p(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        p[i] = rhoG * (top - x[i].y());
+    }
+    const std::size_t surface = 14 * 15 + 7;
+    const std::size_t corner = 14 * 15;
+    std::vector<Vector> grad(x.size());
+    for (const auto scheme : {GradientScheme::standard, GradientScheme::minimumPressure}) {
+        gradient(list, kernel, scheme, false, x, p, all, all, all, grad);
+        CHECK(grad[surface].y() == Approx(-0.5 * rhoG).epsilon(0.01));  // half a neighbourhood
+        gradient(list, kernel, scheme, true, x, p, all, all, all, grad);
+        for (const std::size_t i : {surface, corner}) {
+            CHECK(grad[i].y() == Approx(-rhoG).epsilon(1e-10));
+            CHECK(grad[i].x() == Approx(0).margin(1e-9 * rhoG));
+        }
+    }
+    // A particle with a single neighbour cannot be corrected: it keeps the plain operator.
+    const std::vector<Vector> pair{Vector(0, 0, 0), Vector(l0, 0, 0)};
+    const NeighbourList pairList = test::bruteForceNeighbours(pair, kernel.maxRadius());
+    const std::vector<scalar> pairP{0, 1};
+    std::vector<Vector> pairGrad(2);
+    const auto both = test::allOf(2);
+    gradient(pairList, kernel, GradientScheme::standard, true, pair, pairP, both, both, both, pairGrad);
+    CHECK(std::isfinite(pairGrad[0].x()));
+    CHECK(pairGrad[0].x() == Approx(kernel.dimension / kernel.n0Gradient * 1.1 / l0));
+}
+
+TEST_CASE("the divergence of a linear velocity field is exact in the interior", "[operators]")
+{
+    const scalar l0 = 0.01;
+    const auto x = test::squareLattice(15, 15, l0);
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    std::vector<Vector> u(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        u[i] = Vector(2.0 * x[i].x() + 0.5 * x[i].y(), -3.0 * x[i].y() + 1.0, 0);  // div u = -1
+    }
+    std::vector<scalar> div(x.size());
+    divergence(list, kernel, x, u, all, all, div);
+    CHECK(div[7 * 15 + 7] == Approx(-1.0).epsilon(1e-10));
 }

@@ -49,7 +49,7 @@ struct Column {
     PressureSystem assemble(WallBoundary wall) const
     {
         PressureSystem system;
-        const PressureEquationInput input{list, x, types, n, surface, {}, rho, dt, 1, 0,
+        const PressureEquationInput input{list, x, types, n, surface, {}, {}, {}, rho, dt, 1, 0,
                                           Vector(0, -9.81, 0)};
         assemblePressureSystem(kernel, wall, input, system);
         return system;
