@@ -80,10 +80,11 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
                                               std::to_string(s.freeSurface.points));
         }
     }
-    s.wallBoundary = dict.getWord("wallBoundary", {"neumann", "dummyParticles"}, "neumann") ==
-                             "dummyParticles"
-                         ? WallBoundary::dummyParticles
-                         : WallBoundary::neumann;
+    const std::string wall =
+        dict.getWord("wallBoundary", {"neumann", "neumannLayers", "dummyParticles"}, "neumann");
+    s.wallBoundary = wall == "dummyParticles" ? WallBoundary::dummyParticles
+                     : wall == "neumannLayers" ? WallBoundary::neumannLayers
+                                               : WallBoundary::neumann;
     s.densityErrorCompensation = dict.getOrDefault<bool>("densityErrorCompensation", true);
     s.clampNegativePressure = dict.getOrDefault<bool>("clampNegativePressure", true);
     if (const Dictionary* equation = dict.findDict("pressureEquation")) {
@@ -137,7 +138,12 @@ const char* name(FreeSurfaceScheme scheme)
 
 const char* name(WallBoundary wall)
 {
-    return wall == WallBoundary::neumann ? "neumann" : "dummyParticles";
+    switch (wall) {
+    case WallBoundary::neumann: return "neumann";
+    case WallBoundary::neumannLayers: return "neumannLayers";
+    case WallBoundary::dummyParticles: return "dummyParticles";
+    }
+    return "";
 }
 
 } // namespace mps

@@ -23,7 +23,10 @@
 //
 //     wallBoundary: `neumann` (default, the paper's) gives the single wall layer the
 //     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
-//     dummies take no part. A wall particle whose nearest fluid particle is on the free
+//     dummies take no part. `neumannLayers` applies the same condition to every wall layer
+//     the case has (wall and dummy particles alike): all of them count in the number density
+//     and in the operators, so fluid beside a wall keeps a full neighbourhood, which the
+//     single layer cannot give the 4 l0 Laplacian. A wall particle whose nearest fluid particle is on the free
 //     surface is dry: p = 0, like the surface (extrapolated upwards from p_f = 0 it would
 //     be negative and suck the water line towards the wall). `dummyParticles` is the standard treatment: wall particles
 //     solve the pressure equation, dummy layers only count in number density.
@@ -61,7 +64,7 @@
 //     gradientCorrection        no;
 //     freeSurface               coveredCircle;     // numberDensity | coveredCircle
 //     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
-//     wallBoundary              neumann;           // neumann | dummyParticles
+//     wallBoundary              neumann;           // neumann | neumannLayers | dummyParticles
 //     densityErrorCompensation  yes;
 //     clampNegativePressure     yes;
 //     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; divergenceSource no; }
@@ -80,7 +83,10 @@ namespace mps {
 
 enum class GradientScheme { standard, minimumPressure };
 enum class FreeSurfaceScheme { numberDensity, coveredCircle };
-enum class WallBoundary { neumann, dummyParticles };
+enum class WallBoundary { neumann, neumannLayers, dummyParticles };
+
+// Whether wall particles take their pressure from the Neumann condition (not the PPE).
+inline bool hasNeumannRows(WallBoundary wall) { return wall != WallBoundary::dummyParticles; }
 
 struct FreeSurfaceSettings {
     FreeSurfaceScheme scheme = FreeSurfaceScheme::coveredCircle;

@@ -95,7 +95,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& function
     }
     pressureSettings_ = PressureSolverSettings::read(case_.readSystem("mpsSolution"));
     pressureSolver_ = PressureSolver::New(pressureSettings_);
-    if (pressureSolver_->needsSymmetricMatrix() && schemes_.wallBoundary == WallBoundary::neumann) {
+    if (pressureSolver_->needsSymmetricMatrix() && hasNeumannRows(schemes_.wallBoundary)) {
         throw Error("pressure solver " + pressureSettings_.solver +
                         " needs a symmetric matrix, but the Neumann wall rows make it "
                         "non-symmetric; use BiCGSTAB, UMFPACK or KLU, or 'wallBoundary "
@@ -273,6 +273,7 @@ void MpsSolver::updateMasks()
     const auto& types = particles_.type();
     const std::size_t count = types.size();
     const bool neumann = schemes_.wallBoundary == WallBoundary::neumann;
+    const bool layers = schemes_.wallBoundary == WallBoundary::neumannLayers;
     fluidMask_.resize(count);
     interactingMask_.resize(count);
     densityMask_.resize(count);
@@ -280,10 +281,11 @@ void MpsSolver::updateMasks()
     coverMask_.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
         fluidMask_[i] = types[i] == fluid;
-        interactingMask_[i] = types[i] != dummy;
-        // Neumann walls: dummies are ignored altogether; standard walls: they fill n.
+        // Single-layer Neumann walls ignore dummies altogether; standard walls let them fill
+        // n; with Neumann layers they are walls like the first layer.
+        interactingMask_[i] = types[i] != dummy || layers;
         densityMask_[i] = neumann ? types[i] != dummy : 1;
-        surfaceCandidates_[i] = neumann ? types[i] == fluid : types[i] != dummy;
+        surfaceCandidates_[i] = hasNeumannRows(schemes_.wallBoundary) ? types[i] == fluid : types[i] != dummy;
         // Standard walls: dummies cover the wall particles' circles from outside.
         coverMask_[i] = neumann ? types[i] != dummy : 1;
     }
@@ -414,9 +416,9 @@ void MpsSolver::advance(scalar dt)
         if (schemes_.divergenceSource) {
             velocityDivergence_.resize(count);
             // Neumann rows carry the wall's share of the projection, so walls stay out of div u*.
-            const bool neumann = schemes_.wallBoundary == WallBoundary::neumann;
-            divergence(list, kernel_, particles_.position(), particles_.U(),
-                       neumann ? fluidMask_ : interactingMask_, fluidMask_, velocityDivergence_);
+            divergence(list, kernel_, schemes_.gradientCorrection, particles_.position(), particles_.U(),
+                       hasNeumannRows(schemes_.wallBoundary) ? fluidMask_ : interactingMask_, fluidMask_,
+                       velocityDivergence_);
             velocityDivergence = velocityDivergence_;
         }
         const PressureEquationInput input{list, particles_.position(), particles_.type(), nStar_,
@@ -457,11 +459,16 @@ void MpsSolver::advance(scalar dt)
     {
         const auto scope = timers_.measure(TimedStage::correction);
         minimumMask_.resize(count);
+        gradientMask_.resize(count);
+        // Walls whose pressure was not solved (dry, or with no fluid near) carry no pressure
+        // information: p = 0 there is not the continuation of the fluid's field, and beside
+        // the water line it would tilt the gradient towards the wall.
         for (std::size_t i = 0; i < count; ++i) {
             minimumMask_[i] = interactingMask_[i] && system_.unknownOf[i] >= 0;
+            gradientMask_[i] = fluidMask_[i] || minimumMask_[i];
         }
         correct(particles_, list, kernel_, schemes_.gradient, schemes_.gradientCorrection, rho_, dt, startPositions_,
-                interactingMask_, minimumMask_, fluidMask_, pressureGradient_);
+                gradientMask_, minimumMask_, fluidMask_, pressureGradient_);
     }
     if (!models_->at(Stage::shifting).empty()) {
         const auto scope = timers_.measure(TimedStage::shifting);

@@ -110,7 +110,8 @@ private:
     int failures_ = 0;
 
     // Per-step work arrays (sized with the particles).
-    std::vector<std::uint8_t> fluidMask_, interactingMask_, densityMask_, surfaceCandidates_, coverMask_, minimumMask_;
+    std::vector<std::uint8_t> fluidMask_, interactingMask_, densityMask_, surfaceCandidates_, coverMask_, minimumMask_,
+        gradientMask_;
     std::vector<std::uint8_t> freeSurface_;
     std::vector<scalar> nCurrent_, nStar_, compensation_, velocityDivergence_;
     std::vector<Vector> startPositions_, acceleration_, pressureGradient_;

@@ -93,25 +93,38 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, Gradient
     }
 }
 
-void divergence(const NeighbourList& list, const KernelConstants& kernel, std::span<const Vector> positions,
-                std::span<const Vector> u, Mask neighbourMask, Mask targetMask, std::span<scalar> result)
+void divergence(const NeighbourList& list, const KernelConstants& kernel, bool correctiveMatrix,
+                std::span<const Vector> positions, std::span<const Vector> u, Mask neighbourMask,
+                Mask targetMask, std::span<scalar> result)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
     const scalar factor = kernel.dimension / kernel.n0Gradient;
 #pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        scalar sum = 0;
-        if (targetMask[i]) {
-            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-                const auto j = list.indices[k];
-                const scalar r = list.distances[k];
-                if (r < re && neighbourMask[j]) {
-                    sum += (re / r - 1) / (r * r) * (u[j] - u[i]).dot(positions[j] - positions[i]);
+        if (!targetMask[i]) {
+            result[i] = 0;
+            continue;
+        }
+        // sum_j w/r^2 (u_j - u_i)(r_j - r_i)^T: its trace is the plain divergence sum.
+        Eigen::Matrix3d velocityMoment = Eigen::Matrix3d::Zero();
+        Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const auto j = list.indices[k];
+            const scalar r = list.distances[k];
+            if (r < re && neighbourMask[j]) {
+                const scalar w = re / r - 1;
+                const Vector rij = positions[j] - positions[i];
+                velocityMoment += (w / (r * r)) * (u[j] - u[i]) * rij.transpose();
+                if (correctiveMatrix) {
+                    moment += (w / (r * r)) * rij * rij.transpose();
                 }
             }
         }
-        result[i] = factor * sum;
+        Eigen::Matrix3d inverse;
+        result[i] = correctiveMatrix && invertMoment(moment, kernel.dimension, inverse)
+                        ? (velocityMoment * inverse).trace()
+                        : factor * velocityMoment.trace();
     }
 }
 

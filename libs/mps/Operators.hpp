@@ -34,9 +34,12 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, Gradient
               bool correctiveMatrix, std::span<const Vector> positions, std::span<const scalar> phi,
               Mask neighbourMask, Mask minimumMask, Mask targetMask, std::span<Vector> result);
 
-// <div u>_i = d/n0 sum_j (u_j - u_i).(r_j - r_i) w / r_ij^2, over the gradient's radius.
-void divergence(const NeighbourList& list, const KernelConstants& kernel, std::span<const Vector> positions,
-                std::span<const Vector> u, Mask neighbourMask, Mask targetMask, std::span<scalar> result);
+// <div u>_i = d/n0 sum_j (u_j - u_i).(r_j - r_i) w / r_ij^2 over the gradient's radius, or
+// with `correctiveMatrix` the trace of the corrected velocity gradient: exact for linear
+// velocity fields in truncated neighbourhoods too.
+void divergence(const NeighbourList& list, const KernelConstants& kernel, bool correctiveMatrix,
+                std::span<const Vector> positions, std::span<const Vector> u, Mask neighbourMask,
+                Mask targetMask, std::span<scalar> result);
 
 void laplacian(const NeighbourList& list, const KernelConstants& kernel,
                std::span<const scalar> phi, Mask neighbourMask, Mask targetMask,

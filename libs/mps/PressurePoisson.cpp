@@ -53,7 +53,11 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
 {
     const NeighbourList& list = in.neighbours;
     const std::size_t count = list.particleCount();
-    const bool neumann = wallBoundary == WallBoundary::neumann;
+    const bool neumann = hasNeumannRows(wallBoundary);
+    // Dummies are walls with Neumann layers; otherwise they take no part in the equation.
+    const bool dummiesAreWalls = wallBoundary == WallBoundary::neumannLayers;
+    auto isWall = [&](label t) { return t == wall || (dummiesAreWalls && t == dummy); };
+    auto ignored = [&](label t) { return t == dummy && !dummiesAreWalls; };
 
     // Which particles carry an unknown pressure, and (Neumann) each wall's fluid partner.
     system.unknownOf.assign(count, -1);
@@ -64,7 +68,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
         bool solved = false;
         if (type == fluid) {
             solved = !in.freeSurface[i];
-        } else if (type == wall) {
+        } else if (isWall(type)) {
             if (neumann) {
                 partner[i] = nearestFluid(list, in.types, i);
                 solved = partner[i] >= 0 && !in.freeSurface[partner[i]];
@@ -86,7 +90,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
     const scalar sourceFactor =
         in.sourceRelaxation * in.rho / (kernel.n0 * in.deltaT * in.deltaT);
     const scalar compressibilityTerm = in.rho * in.compressibility / (in.deltaT * in.deltaT);
-    auto isNeumannRow = [&](std::size_t i) { return neumann && in.types[i] == wall; };
+    auto isNeumannRow = [&](std::size_t i) { return neumann && isWall(in.types[i]); };
 
     // Pass 1: entries per row, so that rows can be filled in parallel.
     std::vector<int> rowStart(rows + 1, 0);
@@ -99,7 +103,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
         } else {
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 const auto j = list.indices[k];
-                entries += list.distances[k] < re && in.types[j] != dummy &&
+                entries += list.distances[k] < re && !ignored(in.types[j]) &&
                            system.unknownOf[j] >= 0;
             }
         }
@@ -141,7 +145,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
                 for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                     const auto j = list.indices[k];
                     const scalar r = list.distances[k];
-                    if (r >= re || in.types[j] == dummy) {
+                    if (r >= re || ignored(in.types[j])) {
                         continue;
                     }
                     const scalar c = laplacianFactor * (re / r - 1);

@@ -11,6 +11,8 @@
 //                           p_w - p_f = rho (f - a_wall).(r_w - r_f)
 //                       (f: body force per unit mass; a_wall: the wall's acceleration of the
 //                       last step). Dummies take no part. The wall rows are not symmetric.
+//       neumannLayers   the same rows for every wall layer, dummies included, which then
+//                       also take part in the Laplacian rows of the fluid.
 //                       A wall particle with no fluid neighbour, or whose nearest fluid
 //                       particle is on the free surface (a dry wall), keeps p = 0. With
 //                       the divergence source the rows take the projection form

@@ -114,6 +114,9 @@ TEST_CASE("the divergence of a linear velocity field is exact in the interior", 
         u[i] = Vector(2.0 * x[i].x() + 0.5 * x[i].y(), -3.0 * x[i].y() + 1.0, 0);  // div u = -1
     }
     std::vector<scalar> div(x.size());
-    divergence(list, kernel, x, u, all, all, div);
+    divergence(list, kernel, false, x, u, all, all, div);
     CHECK(div[7 * 15 + 7] == Approx(-1.0).epsilon(1e-10));
+    CHECK(std::abs(div[7] + 1.0) > 0.1);  // bottom row: half a neighbourhood
+    divergence(list, kernel, true, x, u, all, all, div);
+    CHECK(div[7] == Approx(-1.0).epsilon(1e-10));
 }

@@ -135,3 +135,55 @@ TEST_CASE("the error-compensating source pushes n back towards n0", "[pressure][
     CHECK(source[2] > 0);      // lowers the pressure: draws particles together
     CHECK(source[3] == 0);
 }
+
+TEST_CASE("with Neumann layers and the divergence source, water at rest is hydrostatic",
+          "[pressure]")
+{
+    // The column at rest: u* = g dt for the fluid, walls at rest, n* = n0, so only the
+    // projection terms drive the pressure. A 2.1 l0 Laplacian: the free surface truncates
+    // it by one weight of 0.05 (the 4 l0 one of the paper loses whole rows near the surface
+    // and comes out 8.6% above hydrostatic at the bottom; docs/solver.md).
+    Column column;
+    column.kernel = KernelConstants::make(2, column.l0, {2.1, 2.1, 2.1});
+    for (std::size_t i = 0; i < column.x.size(); ++i) {
+        if (column.types[i] == 0) {
+            column.x[i].y() += 9.81 * column.dt * column.dt;
+        }
+    }
+    column.list = test::bruteForceNeighbours(column.x, column.kernel.maxRadius());
+    const std::vector<scalar> n(column.x.size(), column.kernel.n0);
+    std::vector<Vector> u(column.x.size(), Vector::Zero());
+    std::vector<std::uint8_t> fluid(column.x.size());
+    for (std::size_t i = 0; i < column.x.size(); ++i) {
+        fluid[i] = column.types[i] == 0;
+        if (fluid[i]) {
+            u[i] = Vector(0, -9.81 * column.dt, 0);
+        }
+    }
+    std::vector<scalar> div(column.x.size());
+    divergence(column.list, column.kernel, true, column.x, u, fluid, fluid, div);
+    const PressureEquationInput input{column.list, column.x, column.types, n, column.surface, {}, div, u,
+                                      column.rho, column.dt, 1, 0, Vector(0, -9.81, 0)};
+    PressureSystem system;
+    assemblePressureSystem(column.kernel, WallBoundary::neumannLayers, input, system);
+
+    std::vector<scalar> p(column.x.size());
+    system.scatter(solveWith("UMFPACK", system), p);
+    const scalar rhoG = column.rho * 9.81;
+    // Every wall layer within reach of the fluid has a row p_w - p_f = rho g (y_f - y_w),
+    // f the bottom fluid particle above it (the third layer is 3 l0 away: out of reach).
+    std::size_t rows = 0;
+    for (std::size_t i = 0; i < column.x.size(); ++i) {
+        if (column.types[i] != 0 && system.unknownOf[i] >= 0) {
+            ++rows;
+            const std::size_t f = 30 + i % 10;
+            CHECK(p[i] - p[f] == Approx(rhoG * (column.x[f].y() - column.x[i].y())));
+        }
+    }
+    CHECK(rows == 20);
+    const scalar top = column.x.back().y();
+    for (const std::size_t i : {std::size_t{35}, std::size_t{85}}) {  // bottom row, 5 rows up
+        INFO("y/l0 = " << column.x[i].y() / column.l0 << ": p = " << p[i] << " Pa");
+        CHECK(p[i] == Approx(rhoG * (top - column.x[i].y())).epsilon(0.02));
+    }
+}

@@ -1,6 +1,5 @@
-// Still water in a tank, 0.2 m deep at l0 = 0.01 m, run for 2 s with the paper's set-up:
-// the pressure stays hydrostatic, the water stays at rest, no particle is lost and only the
-// top row is free surface.
+// Still water in a tank, 0.2 m deep at l0 = 0.01 m: the pressure stays hydrostatic, the
+// water stays at rest, no particle is lost and only the top rows are free surface.
 
 #include "TankCase.hpp"
 
@@ -15,10 +14,22 @@ namespace {
 constexpr scalar g = 9.81;
 constexpr scalar rho = 1000;
 
+// The settings that hold still water best (docs/solver.md, "Still-tank investigation"):
+// Neumann condition on all wall layers, corrected gradient, mixed source, and shifting that
+// moves the velocity with the particle. The paper's set turns the tank into sloshing.
+void useStillWaterSettings(test::CaseFiles& files)
+{
+    files.text["system/mpsSchemes"] +=
+        "wallBoundary neumannLayers;\ngradientCorrection yes;\n"
+        "pressureEquation { relaxation 0.01; divergenceSource yes; }\n";
+    files.text["constant/mpsModels"] += "shiftingCoeffs { correctVelocity yes; }\n";
+}
+
 } // namespace
 
-// Not run by default: the surface rows of the present solver jitter at about 0.1 m/s
-// within 0.1 s and the jitter grows, so this 2 s target of issue 4 is not met yet
+// Not run by default: over 2 s the best settings keep the speed at 0.03 to 0.05 m/s with
+// single samples up to 0.09 m/s (3% of sqrt(gH) is 0.042) and the bottom pressure of single
+// samples within about 10%, so this target of issue 4 is not met yet
 // (run it with `test_solver "[stillTank]"`).
 TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stillTank]")
 {
@@ -26,6 +37,7 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
     const scalar depth = spec.fluidRows * spec.l0;
     const auto root = test::scratchCase("stillTank");
     test::CaseFiles files(spec);
+    useStillWaterSettings(files);
     files.text["system/controlDict"] += "endTime 2;\nwriteInterval 0.1;\n";
     const ParticleFields initial = test::makeTank(spec);
     files.write(root, initial);
@@ -138,5 +150,43 @@ TEST_CASE("still water keeps its particles, its surface and its bottom pressure 
             INFO("time " << time.name << ": bottom pressure " << sum / count << " Pa");
             CHECK(std::abs(sum / count - rho * g * depth) < 0.03 * rho * g * depth);
         }
+    }
+}
+
+TEST_CASE("with the still-water settings the tank stays at rest for 0.5 s", "[solver][stillTankSettings]")
+{
+    test::TankSpec spec;
+    const scalar depth = spec.fluidRows * spec.l0;
+    const auto root = test::scratchCase("stillTankSettings");
+    test::CaseFiles files(spec);
+    useStillWaterSettings(files);
+    files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.05;\n";
+    files.write(root, test::makeTank(spec));
+    const auto run = test::runTool("mpsSolve", root);
+    INFO(run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0));
+    REQUIRE(run.exitCode == 0);
+
+    const Case tank(root);
+    const auto times = tank.times();
+    REQUIRE(times.back().value == Approx(0.5));
+    for (const auto& time : times) {
+        if (time.value == 0) {
+            continue;
+        }
+        const ParticleFields fields = readTimeFolder(tank, time.name);
+        CHECK(std::count(fields.type().begin(), fields.type().end(), 0) ==
+              spec.fluidColumns * spec.fluidRows);
+        const auto& flags = fields.get<label>("freeSurface");
+        scalar maxSpeed = 0;
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            if (fields.isFluid(i)) {
+                maxSpeed = std::max(maxSpeed, fields.U()[i].norm());
+            }
+            if (flags[i]) {
+                CHECK(fields.position()[i].y() > depth - 2.5 * spec.l0);  // the top two rows
+            }
+        }
+        INFO("time " << time.name << ": max speed " << maxSpeed << " m/s");
+        CHECK(maxSpeed < 0.05 * std::sqrt(g * depth));
     }
 }
