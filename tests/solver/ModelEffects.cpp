@@ -1,0 +1,141 @@
+// Each stabilising model switched on and off shows the effect it is there for, measured by
+// the solverStatistics function object: collision keeps approaching particles apart,
+// shifting keeps the dam break's particles from clustering, and density error compensation
+// speeds up the return of a compressed block to n0.
+
+#include "TankCase.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <limits>
+
+using namespace mps;
+
+namespace {
+
+struct Statistics {
+    scalar minPairDistance = std::numeric_limits<scalar>::max();  // over the run, in l0
+    scalar finalDensityDeviation = 0;
+    scalar meanDensityDeviation = 0;
+};
+
+// Runs the case and reads postProcessing/statistics/0/solverStatistics.dat.
+Statistics runWithStatistics(const std::string& name, test::CaseFiles files, const ParticleFields& initial)
+{
+    const auto root = test::scratchCase(name);
+    files.text["system/controlDict"] += "functions { statistics { type solverStatistics; interval 1; } }\n";
+    files.write(root, initial);
+    const auto run = test::runTool("mpsSolve", root);
+    INFO(run.log.substr(run.log.size() > 2000 ? run.log.size() - 2000 : 0));
+    REQUIRE(run.exitCode == 0);
+    std::ifstream in(root / "postProcessing" / "statistics" / "0" / "solverStatistics.dat");
+    REQUIRE(in);
+    Statistics result;
+    std::string line;
+    int rows = 0;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        std::istringstream row(line);
+        scalar time, step, deltaT, particles, freeSurface, maxSpeed, maxPressure, minPair, deviation;
+        row >> time >> step >> deltaT >> particles >> freeSurface >> maxSpeed >> maxPressure >> minPair >> deviation;
+        result.minPairDistance = std::min(result.minPairDistance, minPair);
+        result.finalDensityDeviation = deviation;
+        result.meanDensityDeviation += deviation;
+        ++rows;
+    }
+    REQUIRE(rows > 0);
+    result.meanDensityDeviation /= rows;
+    std::filesystem::remove_all(root);
+    return result;
+}
+
+void setModels(test::CaseFiles& files, const std::string& models)
+{
+    files.text["constant/mpsModels"] = "models (" + models + ");\n";
+}
+
+} // namespace
+
+TEST_CASE("collision keeps two approaching particles apart", "[solver][models][collision]")
+{
+    // Two fluid particles in an empty tank, 2 l0 apart, closing at 2 m/s, no gravity.
+    test::TankSpec spec;
+    spec.tankColumns = 10;
+    spec.tankRows = 10;
+    spec.fluidColumns = 0;
+    spec.fluidRows = 0;
+    ParticleFields tank = test::makeTank(spec);
+    ParticleFields fields(tank.size() + 2);
+    for (std::size_t i = 0; i < tank.size(); ++i) {
+        fields.position()[i] = tank.position()[i];
+        fields.type()[i] = tank.type()[i];
+    }
+    fields.add<label>("shape", 0);
+    const std::size_t a = tank.size(), b = tank.size() + 1;
+    fields.position()[a] = Vector(0.04, 0.05, 0);
+    fields.position()[b] = Vector(0.06, 0.05, 0);
+    fields.U()[a] = Vector(1, 0, 0);
+    fields.U()[b] = Vector(-1, 0, 0);
+    fields.type()[a] = fields.type()[b] = static_cast<label>(ParticleType::fluid);
+
+    test::CaseFiles files(spec);
+    files.text["system/controlDict"] += "endTime 0.02;\nwriteInterval 0.02;\n";
+    setModels(files, "collision");
+    const Statistics with = runWithStatistics("collisionOn", files, fields);
+    setModels(files, "");
+    const Statistics without = runWithStatistics("collisionOff", files, fields);
+    INFO("min pair distance / l0: with collision " << with.minPairDistance << ", without "
+                                                  << without.minPairDistance);
+    CHECK(with.minPairDistance > 0.3 * 0.9);  // rmin = 0.3 l0
+    CHECK(without.minPairDistance < 0.1);     // nothing else stops isolated particles
+}
+
+TEST_CASE("shifting keeps the dam break's particles from clustering", "[solver][models][shifting]")
+{
+    test::TankSpec spec;
+    spec.l0 = 0.02;
+    spec.tankColumns = 80;
+    spec.tankRows = 30;
+    spec.fluidColumns = 30;
+    spec.fluidRows = 15;
+    test::CaseFiles files(spec);
+    files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.5;\n";
+    files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\nwallBoundary dummyParticles;\n";
+    const ParticleFields initial = test::makeTank(spec);
+    setModels(files, "gravity shifting collision");
+    const Statistics with = runWithStatistics("shiftingOn", files, initial);
+    setModels(files, "gravity collision");
+    const Statistics without = runWithStatistics("shiftingOff", files, initial);
+    INFO("min pair distance / l0 over 0.5 s: with shifting " << with.minPairDistance << ", without "
+                                                            << without.minPairDistance);
+    CHECK(with.minPairDistance > without.minPairDistance + 0.1);
+}
+
+TEST_CASE("density error compensation pulls a compressed block back towards n0", "[solver][models][ecs]")
+{
+    // Still water laid out at 0.995 l0 (n about 1.5% above n0), with the still-water
+    // settings: their weak density source (relaxation 0.01) lets the block relax over a
+    // tenth of a second. (With the paper's relaxation 0.2 even this compression throws the
+    // block apart in the first step.) ECS multiplies two small errors, so its share is small:
+    // 0.3% faster here.
+    test::TankSpec spec;
+    test::TankSpec compressed = spec;
+    compressed.l0 = 0.995 * spec.l0;
+    test::CaseFiles files(spec);
+    files.text["system/controlDict"] += "endTime 0.1;\nwriteInterval 0.1;\n";
+    files.text["system/mpsSchemes"] += "wallBoundary neumannLayers;\ngradientCorrection yes;\n"
+                                       "pressureEquation { relaxation 0.01; divergenceSource yes; }\n";
+    const ParticleFields initial = test::makeTank(compressed);
+    const Statistics with = runWithStatistics("ecsOn", files, initial);
+    files.text["system/mpsSchemes"] += "densityErrorCompensation no;\n";
+    const Statistics without = runWithStatistics("ecsOff", files, initial);
+    INFO("|n - n0|/n0 over 0.1 s, mean and final: with ECS " << with.meanDensityDeviation << ", "
+         << with.finalDensityDeviation << "; without " << without.meanDensityDeviation << ", "
+         << without.finalDensityDeviation);
+    CHECK(with.finalDensityDeviation < 0.5 * 0.015);  // relaxed from about 1.4%
+    CHECK(with.meanDensityDeviation < without.meanDensityDeviation);
+    CHECK(with.finalDensityDeviation < without.finalDensityDeviation);
+}
