@@ -45,6 +45,10 @@ struct SolverState {
     const NeighbourList& neighbours;
     std::span<const scalar> numberDensity;
     std::span<const std::uint8_t> freeSurface;
+    // The step's pressure solve and the fluid particles removed since the run started.
+    int pressureIterations = 0;
+    bool pressureConverged = true;
+    label removedParticles = 0;
 };
 
 class FunctionObject {

@@ -473,7 +473,7 @@ SolverState MpsSolver::state() const
 {
     const NeighbourList& list = compactedList_ ? *compactedList_ : search_->neighbours();
     return SolverState{case_, kernel_, time_, step_, deltaT_, particles_, list, nStar_,
-                       freeSurface_};
+                       freeSurface_, lastSolve_.iterations, lastSolve_.converged, removed_};
 }
 
 void MpsSolver::write()
