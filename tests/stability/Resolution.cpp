@@ -1,0 +1,71 @@
+// The time step (tutorials/stability fineResolution and largeCourant). A small dam break at
+// the largest step the CFL rule allows (maxCo 0.5), at l0 = 0.005 m (half the other cases'
+// l0), must keep the dam-break bounds (DamBreak.cpp). Forced to maxCo 5, the solver must
+// stop with its fatal report naming time and step, leave no partly written time folder,
+// and every time folder it wrote must hold finite values only.
+//
+// Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 three particles are
+// lost, the energy grows 2.5 % and the fastest particle reaches 2.7 sqrt(2 g H). At maxCo 5
+// the solver does not stop: particles cross the bed from step 6 (t = 0.078 s), speeds reach
+// 470 m/s by step 18, 193 of 200 fluid particles leave the domain, and the run ends
+// normally, writing every time folder up to 0.6 s (finite values, but garbage).
+
+#include "StabilityBounds.hpp"
+
+#include "core/Case.hpp"
+#include "core/TimeFolder.hpp"
+
+using namespace mps;
+
+namespace {
+
+const test::StabilityRun& fine()
+{
+    return test::stabilityRun("fineResolution", {"-coarsen", "2", "-time", "1"});
+}
+
+} // namespace
+
+TEST_CASE("a dam break at maxCo 0.5: a stable run", "[stability][fineResolution]")
+{
+    test::checkStableRun(fine());
+}
+
+TEST_CASE("a dam break at maxCo 0.5: nothing lost, no energy gain, bounded speed (open target)",
+          "[stability][fineResolution][!mayfail]")
+{
+    test::checkNoParticleLost(fine());
+    test::checkNoEnergyGain(fine());
+    test::checkSpeedBound(fine(), 2);
+}
+
+TEST_CASE("at maxCo 5 the solver writes only finite time folders", "[stability][largeCourant]")
+{
+    const auto& run = test::stabilityRun("largeCourant", {});
+    bool partial = false;
+    for (const auto& entry : std::filesystem::directory_iterator(run.root)) {
+        partial = partial || entry.path().extension() == ".writing";
+    }
+    CHECK_FALSE(partial);
+    const Case simulationCase(run.root);
+    for (const auto& time : simulationCase.times()) {
+        const ParticleFields fields = readTimeFolder(simulationCase, time.name);
+        std::size_t nonFinite = 0;
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            nonFinite += !fields.position()[i].allFinite() || !fields.U()[i].allFinite() ||
+                         !std::isfinite(fields.p()[i]);
+        }
+        INFO("time folder " << time.name);
+        CHECK(nonFinite == 0);
+    }
+}
+
+TEST_CASE("at maxCo 5 the solver stops with a fatal report (open target)",
+          "[stability][largeCourant][!mayfail]")
+{
+    const auto& run = test::stabilityRun("largeCourant", {});
+    INFO(run.logTail());
+    CHECK(run.exitCode != 0);  // the case's Allrun fails unless mpsSolve stopped as it must
+    CHECK_THAT(run.log, Catch::Contains("--> FATAL ERROR"));
+    CHECK_THAT(run.log, Catch::Contains("time") && Catch::Contains("step"));
+}

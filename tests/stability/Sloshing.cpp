@@ -1,0 +1,34 @@
+// Sloshing at resonance in a closed tank (tutorials/stability/sloshing at half its
+// resolution, three forcing periods): the water hits the roof. The forcing feeds energy in,
+// so there is no energy bound. Bounds: a stable run, no particle lost (the tank is closed),
+// and no particle faster than twice what falling from the roof to the bed gives
+// (sqrt(2 g 0.3 m) = 2.43 m/s) plus the tank's own speed amplitude A w = 0.26 m/s: in
+// units of sqrt(2 g h), h the still depth 0.12 m, 2 (2.43 + 0.26) / 1.53 = 3.5.
+//
+// Open targets, [!mayfail] (measured 13 December 2026 at these settings): 2 particles leave
+// through the walls and the fastest reaches 5.5 sqrt(2 g h).
+
+#include "StabilityBounds.hpp"
+
+using namespace mps;
+
+namespace {
+
+const test::StabilityRun& sloshing()
+{
+    return test::stabilityRun("sloshing", {"-coarsen", "2", "-time", "0.25"});
+}
+
+} // namespace
+
+TEST_CASE("resonant sloshing against the roof: a stable run", "[stability][sloshing]")
+{
+    test::checkStableRun(sloshing());
+}
+
+TEST_CASE("resonant sloshing: nothing lost, bounded speed (open target)",
+          "[stability][sloshing][!mayfail]")
+{
+    test::checkNoParticleLost(sloshing());
+    test::checkSpeedBound(sloshing(), 3.5);
+}

@@ -1,0 +1,175 @@
+#pragma once
+// Description
+//     Runs a reduced copy of a tutorials/stability case with the built tools (through the
+//     case's runCase script, as Allreport does) and reads the solverStatistics function
+//     object's file, so the tests assert the same figures the stability report tabulates.
+//
+//     Runs go to the temporary folder (mps-test-stability-<pid>-<case>) and are deleted at
+//     the end unless the environment variable MPS_KEEP_RUNS is set.
+//
+// Usage
+//     const auto& run = mps::test::stabilityRun("damBreak", {"-coarsen", "2", "-time", "0.5"});
+//     REQUIRE(run.exitCode == 0);
+//     CHECK(run.min("minPairDistance") > 0.3);
+
+#include "core/Types.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace mps::test {
+
+struct StabilityRun {
+    std::filesystem::path root;
+    int exitCode = -1;
+    std::string log;  // log.mpsSolve
+    std::map<std::string, scalar> header;  // the '# key value' lines of the statistics
+    std::map<std::string, std::vector<scalar>> columns;
+
+    const std::vector<scalar>& column(const std::string& name) const
+    {
+        const auto found = columns.find(name);
+        if (found == columns.end() || found->second.empty()) {
+            throw std::runtime_error("no statistics column '" + name + "' in " + root.string());
+        }
+        return found->second;
+    }
+    scalar max(const std::string& name) const
+    {
+        const auto& values = column(name);
+        return *std::max_element(values.begin(), values.end());
+    }
+    scalar min(const std::string& name) const
+    {
+        const auto& values = column(name);
+        return *std::min_element(values.begin(), values.end());
+    }
+    scalar mean(const std::string& name) const
+    {
+        const auto& values = column(name);
+        scalar sum = 0;
+        for (const scalar v : values) {
+            sum += v;
+        }
+        return sum / static_cast<scalar>(values.size());
+    }
+    std::size_t count(const std::string& name, scalar value) const
+    {
+        const auto& values = column(name);
+        return static_cast<std::size_t>(std::count(values.begin(), values.end(), value));
+    }
+    bool allFinite() const
+    {
+        for (const auto& [name, values] : columns) {
+            if (name == "energyChange" || name == "speedRatio") {
+                continue;  // NaN by design without gravity or initial energy
+            }
+            if (!std::all_of(values.begin(), values.end(), [](scalar v) { return std::isfinite(v); })) {
+                return false;
+            }
+        }
+        return true;
+    }
+    // The end of the solver log, for INFO.
+    std::string logTail() const { return log.substr(log.size() > 2500 ? log.size() - 2500 : 0); }
+};
+
+inline std::string readText(const std::filesystem::path& file)
+{
+    std::ifstream in(file);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+inline void readStatistics(StabilityRun& run)
+{
+    const auto file = run.root / "postProcessing" / "statistics" / "0" / "solverStatistics.dat";
+    std::ifstream in(file);
+    std::vector<std::string> names;
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        if (line.rfind('#', 0) == 0) {
+            words.ignore(1);
+            std::vector<std::string> header;
+            for (std::string word; words >> word;) {
+                header.push_back(word);
+            }
+            if (header.size() == 2) {
+                run.header[header[0]] = std::stod(header[1]);
+            } else {
+                names = header;
+            }
+            continue;
+        }
+        for (const auto& name : names) {
+            std::string word;
+            words >> word;
+            run.columns[name].push_back(std::stod(word));  // stod reads nan and inf
+        }
+    }
+}
+
+// runCase OPTIONS CASE <scratch>, with the built tools first on PATH.
+inline StabilityRun runStabilityCase(const std::string& name, const std::vector<std::string>& options)
+{
+    StabilityRun run;
+    run.root = std::filesystem::temp_directory_path() /
+               ("mps-test-stability-" + std::to_string(::getpid()) + "-" + name);
+    const std::string stability = std::string(MPS_SOURCE_DIR) + "/tutorials/stability";
+    std::string command = "PATH='" + std::string(MPS_BINARY_DIR) + "':\"$PATH\" '" + stability + "/runCase'";
+    for (const auto& option : options) {
+        command += " '" + option + "'";
+    }
+    command += " '" + stability + "/" + name + "' '" + run.root.string() + "' > '" + run.root.string() +
+               ".log' 2>&1";
+    const int status = std::system(command.c_str());
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.log = readText(run.root / "log.mpsSolve");
+    if (run.log.empty()) {
+        run.log = readText(run.root.string() + ".log");
+    }
+    readStatistics(run);
+    return run;
+}
+
+// Deletes the runs' scratch folders when the test program ends, unless MPS_KEEP_RUNS is set.
+struct StabilityRuns {
+    std::map<std::string, StabilityRun> byName;
+    ~StabilityRuns()
+    {
+        if (std::getenv("MPS_KEEP_RUNS")) {
+            return;
+        }
+        for (const auto& [name, run] : byName) {
+            std::filesystem::remove_all(run.root);
+            std::filesystem::remove(run.root.string() + ".log");
+        }
+    }
+};
+
+// The run of `name` with these options, made once per test program: a case's bounds that
+// the solver meets and its open targets are separate test cases over the same run.
+inline const StabilityRun& stabilityRun(const std::string& name, const std::vector<std::string>& options)
+{
+    static StabilityRuns runs;
+    auto found = runs.byName.find(name);
+    if (found == runs.byName.end()) {
+        found = runs.byName.emplace(name, runStabilityCase(name, options)).first;
+    }
+    return found->second;
+}
+
+} // namespace mps::test
