@@ -1,0 +1,67 @@
+// The solverStatistics function object that every stability figure comes from: its
+// energy reference is right on the initial lattice, and a bad entry is fatal with the
+// file, line and what was expected.
+
+#include "StabilityBounds.hpp"
+
+#include <fstream>
+
+using namespace mps;
+
+namespace {
+
+// A copy of the stillTank case, generated, with `extra` added to its statistics entry.
+std::filesystem::path stillTankWith(const std::string& extra)
+{
+    const auto root = std::filesystem::temp_directory_path() /
+                      ("mps-test-stability-" + std::to_string(::getpid()) + "-statistics");
+    std::filesystem::remove_all(root);
+    std::filesystem::copy(std::string(MPS_SOURCE_DIR) + "/tutorials/stability/stillTank", root,
+                          std::filesystem::copy_options::recursive);
+    const auto controlDict = root / "system" / "controlDict";
+    std::string text = test::readText(controlDict);
+    const std::string entry = "type            solverStatistics;";
+    text.replace(text.find(entry), entry.size(), entry + "\n        " + extra);
+    text.replace(text.find("endTime         10;"), 18, "endTime         0.002;");
+    std::ofstream(controlDict) << text;
+    const std::string tools = std::string(MPS_BINARY_DIR);
+    REQUIRE(std::system((tools + "/mpsGenerate -case " + root.string() + " > /dev/null").c_str()) == 0);
+    return root;
+}
+
+int solve(const std::filesystem::path& root)
+{
+    const std::string command = std::string(MPS_BINARY_DIR) + "/mpsSolve -case " + root.string() +
+                                " > " + (root / "log.mpsSolve").string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+} // namespace
+
+TEST_CASE("solverStatistics: E0 of a still column is M g H / 2", "[stability][statistics]")
+{
+    const auto root = stillTankWith("interval 1;");
+    REQUIRE(solve(root) == 0);
+    test::StabilityRun run;
+    run.root = root;
+    test::readStatistics(run);
+    // 0.4 m x 0.2 m of water at rho = 1000, per metre of depth, from the bed (h_ref = 0).
+    const scalar mass = 1000 * 0.4 * 0.2;
+    CHECK(run.header.at("initialEnergy") == Approx(mass * 9.81 * 0.2 / 2).epsilon(1e-9));
+    CHECK(run.header.at("referenceHeight") == Approx(0).margin(1e-12));
+    CHECK(run.header.at("height") == Approx(0.2).epsilon(1e-12));
+    // After one step from rest the fluid has fallen at most g dt^2: E barely changes.
+    CHECK(std::abs(run.column("energyChange").front()) < 1e-3);
+    std::filesystem::remove_all(root);
+}
+
+TEST_CASE("solverStatistics: a non-positive height is fatal and says where", "[stability][statistics]")
+{
+    const auto root = stillTankWith("height -0.2;");
+    CHECK(solve(root) == 1);
+    const std::string log = test::readText(root / "log.mpsSolve");
+    CHECK_THAT(log, Catch::Contains("height must be positive"));
+    CHECK_THAT(log, Catch::Contains("system/controlDict at line"));
+    std::filesystem::remove_all(root);
+}
