@@ -75,6 +75,12 @@ struct StabilityRun {
             if (name == "energyChange" || name == "speedRatio") {
                 continue;  // NaN by design without gravity or initial energy
             }
+            if (name == "minPairDistance") {  // inf by design when no two are neighbours
+                if (std::any_of(values.begin(), values.end(), [](scalar v) { return std::isnan(v); })) {
+                    return false;
+                }
+                continue;
+            }
             if (!std::all_of(values.begin(), values.end(), [](scalar v) { return std::isfinite(v); })) {
                 return false;
             }

@@ -100,9 +100,11 @@ def summarise(run):
         "reached": time[-1],
         "steps": len(time),
         "nonFiniteOutput": not all(finite(values) for name, values in columns.items()
-                                   if name not in ("energyChange", "speedRatio")),
+                                   if name not in ("energyChange", "speedRatio",
+                                                   "minPairDistance"))
+                           or any(math.isnan(d) for d in columns["minPairDistance"]),
         "lost": int(columns["removed"][-1]),
-        "minPairDistance": min(columns["minPairDistance"]),
+        "minPairDistance": min(columns["minPairDistance"]),  # inf: no pair at all
         "maxSpeedRatio": max(columns["speedRatio"]),
         "maxEnergyGrowth": max(columns["energyChange"]),
         "finalEnergyChange": columns["energyChange"][-1],

@@ -40,7 +40,9 @@ def outcome(figures):
         text = figures["fatal"].replace("|", "/")
         return "stopped at %s s: %s" % (number(figures["reached"], 4),
                                         text if len(text) < 160 else text[:157] + "...")
-    return reached if figures["status"] == 0 else reached + ", exit %d" % figures["status"]
+    if figures["status"] != 0:
+        return reached + ", but its Allrun failed (exit %d)" % figures["status"]
+    return reached
 
 
 def nan_cell(figures):
@@ -56,7 +58,7 @@ def row(variant, figures):
     cells = (variant, number(figures["l0"]), number(figures["endTime"]), outcome(figures),
              nan_cell(figures), number(figures["lost"]), number(figures["minPairDistance"]),
              number(figures["maxSpeedRatio"]),
-             "-" if growth is None else "%+.2f%%" % (100 * growth),
+             "-" if growth is None else "%+.3g %%" % (100 * growth),
              number(figures["nonConverged"]), number(figures["densityErrorMax"]),
              number(figures["densityErrorMean"]), number(figures["deepSurfaceMax"]),
              number(figures["wallTime"], 4))
@@ -72,16 +74,20 @@ def plot(case, runs, path):
     except ImportError:
         return False
     figure, (energy, distance) = plt.subplots(2, 1, sharex=True, figsize=(7, 6))
-    for variant, run in runs:
+    for k, (variant, run) in enumerate(runs):
         data = stability.series(run, "energyChange", "minPairDistance")
         if data is None or not data[0]:
             continue
-        energy.plot(data[0], [100 * e for e in data[1]], label=variant, linewidth=0.8)
-        distance.plot(data[0], data[2], label=variant, linewidth=0.8)
-    energy.set_ylabel("(E - E0) / E0 (%)")
+        width = max(2.4 - 0.6 * k, 0.6)  # later lines thinner: identical runs stay visible
+        energy.plot(data[0], [100 * e for e in data[1]], label=variant, linewidth=width)
+        distance.plot(data[0], data[2], label=variant, linewidth=width)
+    # Growth ranges from a fraction of a per cent to blow-ups by orders of magnitude.
+    energy.set_yscale("symlog", linthresh=1)
+    energy.set_ylabel("(E - E0) / E0 (%), log beyond 1 %")
     energy.axhline(0, color="grey", linewidth=0.5)
     energy.legend(fontsize=8)
     energy.set_title(case)
+    distance.set_ylim(0, 1.2)  # above l0 only when the fluid has scattered
     distance.set_ylabel("min pair distance / l0")
     distance.axhline(0.3, color="grey", linewidth=0.5, linestyle="--")
     distance.set_xlabel("t (s)")

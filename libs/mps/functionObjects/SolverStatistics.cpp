@@ -98,7 +98,7 @@ void SolverStatistics::execute(const SolverState& state)
     const auto& list = state.neighbours;
     scalar maxSpeed = 0;
     scalar maxPressure = 0;
-    scalar minDistance = std::numeric_limits<scalar>::max();
+    scalar minDistance = std::numeric_limits<scalar>::infinity();  // stays so without a pair
     scalar deviation = 0;
     scalar maxDeviation = 0;
     scalar kinetic = 0;

@@ -8,7 +8,8 @@
 //       totalEnergy  energyChange  speedRatio  densityDeviationMax  deepSurface
 //       pressureIterations  pressureConverged
 //     minPairDistance: the smallest distance between two fluid particles, or a fluid and a
-//     wall particle (final positions), in units of l0. densityDeviation (mean) and
+//     wall particle (final positions), in units of l0; inf when no two are neighbours (all
+//     fluid particles scattered or lost). densityDeviation (mean) and
 //     densityDeviationMax: |n*_i - n0| / n0 over fluid particles not on the free surface,
 //     the drift that density error compensation is meant to remove. removed: fluid
 //     particles that left the domain since the run started (uniform/time's count).
