@@ -53,14 +53,18 @@ def nan_cell(figures):
     return "no"
 
 
+def count(value):
+    return "-" if value is None else "%d" % value
+
+
 def row(variant, figures):
     growth = figures["maxEnergyGrowth"]
     cells = (variant, number(figures["l0"]), number(figures["endTime"]), outcome(figures),
-             nan_cell(figures), number(figures["lost"]), number(figures["minPairDistance"]),
+             nan_cell(figures), count(figures["lost"]), number(figures["minPairDistance"]),
              number(figures["maxSpeedRatio"]),
              "-" if growth is None else "%+.3g %%" % (100 * growth),
-             number(figures["nonConverged"]), number(figures["densityErrorMax"]),
-             number(figures["densityErrorMean"]), number(figures["deepSurfaceMax"]),
+             count(figures["nonConverged"]), number(figures["densityErrorMax"]),
+             number(figures["densityErrorMean"]), count(figures["deepSurfaceMax"]),
              number(figures["wallTime"], 4))
     return "| " + " | ".join(cells) + " |"
 
