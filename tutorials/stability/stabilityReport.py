@@ -135,6 +135,9 @@ def results(cases, figures_dir, markdown_dir, note):
             if plot(case, runs, png):
                 lines += ["![%s: energy and minimum pair distance](%s)"
                           % (case, os.path.relpath(png, markdown_dir)), ""]
+            else:
+                print("no figure for %s: matplotlib is not installed for %s"
+                      % (case, sys.executable))
     lines.append(END)
     return "\n".join(lines) + "\n"
 
