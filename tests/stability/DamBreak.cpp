@@ -5,10 +5,10 @@
 // (Ritter's solution) = 1.41 sqrt(2 g H), a particle falling from the top of the column
 // gains sqrt(2 g H), and the factor 2 leaves room for the jets of the impact.
 //
-// Open targets, [!mayfail] (measured 13 December 2026 at these settings): damBreak loses a
-// particle through the corner of the far wall at the impact, gains 16 % energy and reaches
-// 3.1 sqrt(2 g H); the wedge case loses 8 particles, gains 300 % energy and reaches
-// 19 sqrt(2 g H).
+// Open targets, [!mayfail] (measured 13 December 2026 at these settings): damBreak loses 5
+// particles (the first through the corner of the far wall at the impact), gains 16 % energy
+// and reaches 3.1 sqrt(2 g H); the wedge case loses 8 particles, gains 300 % energy and
+// reaches 19 sqrt(2 g H).
 
 #include "StabilityBounds.hpp"
 

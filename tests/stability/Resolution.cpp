@@ -4,7 +4,7 @@
 // stop with its fatal report naming time and step, leave no partly written time folder,
 // and every time folder it wrote must hold finite values only.
 //
-// Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 three particles are
+// Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 five particles are
 // lost, the energy grows 2.5 % and the fastest particle reaches 2.7 sqrt(2 g H). At maxCo 5
 // the solver does not stop: particles cross the bed from step 6 (t = 0.078 s), speeds reach
 // 470 m/s by step 18, 193 of 200 fluid particles leave the domain, and the run ends

@@ -7,8 +7,8 @@
 //
 // The rest is the open target, [!mayfail]: the present solver's still tank starts to slosh
 // within 0.5 s (docs/solver.md, "Still-tank investigation"). Measured 13 December 2026 at
-// these settings: 3.9 m/s (bound 0.042 m/s), energy +16 %, 28 surface particles deep
-// inside, density error 1.2 %. These checks must pass once the drift is fixed.
+// these settings: 3.9 m/s (bound 0.042 m/s), energy +21 %, 30 surface particles deep
+// inside, mean density error 1.2 %. These checks must pass once the drift is fixed.
 
 #include "StabilityBounds.hpp"
 
