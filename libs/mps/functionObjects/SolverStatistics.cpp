@@ -10,13 +10,6 @@
 
 namespace mps {
 
-namespace {
-
-constexpr auto fluid = static_cast<label>(ParticleType::fluid);
-constexpr auto wall = static_cast<label>(ParticleType::wall);
-
-} // namespace
-
 SolverStatistics::SolverStatistics(const FunctionObjectSetup& setup)
     : FunctionObject(setup.name), interval_(setup.dict.getOrDefault<label>("interval", 1))
 {
@@ -96,6 +89,8 @@ void SolverStatistics::execute(const SolverState& state)
     const auto& u = state.particles.U();
     const auto& p = state.particles.p();
     const auto& list = state.neighbours;
+    constexpr auto fluid = static_cast<label>(ParticleType::fluid);
+    constexpr auto wall = static_cast<label>(ParticleType::wall);
     scalar maxSpeed = 0;
     scalar maxPressure = 0;
     scalar minDistance = std::numeric_limits<scalar>::infinity();  // stays so without a pair
