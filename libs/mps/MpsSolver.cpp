@@ -106,6 +106,9 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& function
     domain_ = schemes_.domain ? *schemes_.domain : lattice_.defaultDomain();
 
     readStartTime();
+    runaway_ = RunawayLimits::read(case_.readSystem("mpsSolution"),
+                                   defaultMaxSpeed(models_->bodyForce(time_), domain_.max - domain_.min,
+                                                   maxFluidSpeed()));
 
     NeighbourSearchSettings searchSettings;
     searchSettings.dimension = lattice_.dimension;
@@ -199,6 +202,8 @@ void MpsSolver::logSetup()
       << ", source relaxation " << schemes_.sourceRelaxation << ", compressibility "
       << schemes_.compressibility
       << ", neighbourSearch " << schemes_.neighbourSearch << "\n";
+    s << "Runaway limits: maxSpeed " << runaway_.maxSpeed << " m/s, maxLostFraction "
+      << runaway_.maxLostFraction << "\n";
     s << "Pressure solver: " << pressureSolver_->description() << ", tolerance "
       << pressureSettings_.tolerance << ", maxIter " << pressureSettings_.maxIter << "\n";
     s << "Domain: " << vectorText(domain_.min) << " to " << vectorText(domain_.max) << "\n";
@@ -486,6 +491,38 @@ void MpsSolver::advance(scalar dt)
         auto& flags = particles_.get<label>(freeSurfaceField);
         std::copy(freeSurface_.begin(), freeSurface_.end(), flags.begin());
         removeEscapedParticles();
+        checkRunaway();
+    }
+}
+
+void MpsSolver::checkRunaway() const
+{
+    const auto& u = particles_.U();
+    const auto& types = particles_.type();
+    std::size_t fluidCount = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) {
+        if (types[i] != fluid) {
+            continue;
+        }
+        ++fluidCount;
+        if (u[i].norm() > runaway_.maxSpeed) {
+            std::ostringstream s;
+            s << "fluid particle " << i << " at " << vectorText(particles_.position()[i]) << " moves at "
+              << u[i].norm() << " m/s at time " << time_ << ", step " << step_ + 1
+              << ", above runaway { maxSpeed " << runaway_.maxSpeed
+              << "; } (system/mpsSolution): the flow has blown up; the last state written is valid "
+                 "(try a smaller maxCo or maxDeltaT)";
+            throw Error(s.str());
+        }
+    }
+    const scalar lost = static_cast<scalar>(removed_) / static_cast<scalar>(fluidCount + removed_);
+    if (lost > runaway_.maxLostFraction) {
+        std::ostringstream s;
+        s << removed_ << " of " << fluidCount + removed_ << " fluid particles have left the domain by time "
+          << time_ << ", step " << step_ + 1 << ", more than runaway { maxLostFraction "
+          << runaway_.maxLostFraction << "; } (system/mpsSolution): the flow has blown up; the last "
+          << "state written is valid";
+        throw Error(s.str());
     }
 }
 

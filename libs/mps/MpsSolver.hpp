@@ -37,6 +37,7 @@
 #include "mps/NeighbourSearch.hpp"
 #include "mps/PressurePoisson.hpp"
 #include "mps/PressureSolver.hpp"
+#include "mps/RunawayLimits.hpp"
 #include "mps/StageTimers.hpp"
 #include "mps/models/ModelTable.hpp"
 
@@ -79,6 +80,7 @@ private:
     void updateMasks();
     void checkFinite(const char* stage) const;
     void removeEscapedParticles();
+    void checkRunaway() const;  // fatal on a runaway speed or too many particles lost
     void write();
     SolverState state() const;
 
@@ -90,6 +92,7 @@ private:
     KernelConstants kernel_;
     scalar rho_ = 0;
     PressureSolverSettings pressureSettings_;
+    RunawayLimits runaway_;
     std::unique_ptr<PressureSolver> pressureSolver_;
     std::unique_ptr<ModelTable> models_;
     std::unique_ptr<NeighbourSearch> search_;

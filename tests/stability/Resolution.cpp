@@ -6,9 +6,9 @@
 //
 // Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 five particles are
 // lost, the energy grows 2.5 % and the fastest particle reaches 2.7 sqrt(2 g H). At maxCo 5
-// the solver does not stop: particles cross the bed from step 6 (t = 0.078 s), speeds reach
-// 470 m/s by step 18, 193 of 200 fluid particles leave the domain, and the run ends
-// normally, writing every time folder up to 0.6 s (finite values, but garbage).
+// the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
+// 200 particles lost); its runaway check now stops it at step 6 (84 m/s against the limit
+// 10 sqrt(2 g h) = 34 m/s).
 
 #include "StabilityBounds.hpp"
 
@@ -60,12 +60,11 @@ TEST_CASE("at maxCo 5 the solver writes only finite time folders", "[stability][
     }
 }
 
-TEST_CASE("at maxCo 5 the solver stops with a fatal report (open target)",
-          "[stability][largeCourant][!mayfail]")
+TEST_CASE("at maxCo 5 the solver stops with a fatal report", "[stability][largeCourant]")
 {
     const auto& run = test::stabilityRun("largeCourant", {});
     INFO(run.logTail());
-    CHECK(run.exitCode != 0);  // the case's Allrun fails unless mpsSolve stopped as it must
+    CHECK(run.exitCode == 0);  // the case's Allrun succeeds only when mpsSolve stopped as it must
     CHECK_THAT(run.log, Catch::Contains("--> FATAL ERROR"));
     CHECK_THAT(run.log, Catch::Contains("time") && Catch::Contains("step"));
 }
