@@ -73,6 +73,16 @@ TEST_CASE("maxDeltaT must be positive", "[solver][bad]")
     }, "maxDeltaT");
 }
 
+TEST_CASE("runaway limits must be positive", "[solver][bad]")
+{
+    expectFailure("runawaySpeed", [](test::CaseFiles& f) {
+        f.text["system/mpsSolution"] += "runaway { maxSpeed -1; }\n";
+    }, "maxSpeed must be positive");
+    expectFailure("runawayLost", [](test::CaseFiles& f) {
+        f.text["system/mpsSolution"] += "runaway { maxLostFraction 2; }\n";
+    }, "maxLostFraction must lie in (0, 1]");
+}
+
 TEST_CASE("a missing field of the start time is named", "[solver][bad]")
 {
     const auto root = test::scratchCase("bad-missingU");
