@@ -17,6 +17,6 @@ function(mps_add_test folder)
     set_tests_properties(${folder} PROPERTIES LABELS ${folder})
 endfunction()
 
-foreach(folder core geometry mps neighbours solver post vtk validation fuzz)
+foreach(folder core geometry mps neighbours solver post vtk validation tutorials fuzz)
     add_subdirectory(${folder})
 endforeach()

@@ -99,6 +99,37 @@ class Period(unittest.TestCase):
                                (2 * 100.0 / math.sqrt(9.81 * 0.01)), 1.0, places=5)
 
 
+class TimeAverage(unittest.TestCase):
+    def test_linear_series_averages_to_its_midpoint_value(self):
+        t = [0.0, 0.1, 0.15, 0.6, 1.0]
+        y = [2 * tk + 1 for tk in t]
+        self.assertAlmostEqual(metrics.time_average(t, y, 0.2, 0.8), 2.0, places=12)
+
+    def test_uneven_steps_are_weighted_by_length(self):
+        # 1 for nine tenths of the time, 0 for the last tenth: 0.9, whatever the sample count.
+        t = [0.0, 0.3, 0.6, 0.9, 0.9000001, 0.95, 1.0]
+        y = [1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0]
+        self.assertAlmostEqual(metrics.time_average(t, y, 0, 1), 0.9, places=6)
+
+    def test_window_outside_the_series_is_an_error(self):
+        with self.assertRaises(ValueError):
+            metrics.time_average([0, 1], [0, 0], 2, 3)
+
+
+class Retreat(unittest.TestCase):
+    def test_advancing_front_never_retreats(self):
+        self.assertEqual(metrics.largest_retreat([0.1, 0.1, 0.2, 0.5, 0.5, 0.9]), 0.0)
+
+    def test_worst_fall_below_the_running_maximum(self):
+        self.assertAlmostEqual(metrics.largest_retreat([0, 3, 2.5, 4, 1.5, 5, 4.9]), 2.5)
+
+
+class ParetoFront(unittest.TestCase):
+    def test_dominated_points_are_left_out(self):
+        points = [(10, 1.0), (1, 5.0), (5, 2.0), (6, 3.0), (5, 2.5), (20, 1.0)]
+        self.assertEqual(metrics.pareto_front(points), [1, 2, 0])
+
+
 class Readers(unittest.TestCase):
     def test_probe_file_with_nan_and_restart_folders(self):
         with tempfile.TemporaryDirectory() as case:
@@ -123,6 +154,41 @@ class Readers(unittest.TestCase):
                 readers.read_columns(f.name)
         finally:
             os.unlink(f.name)
+
+    def test_solver_log_summary(self):
+        log = ("Time = 0.001 deltaT = 0.001\n\nExecutionTime = 12.5 s  (100 steps)\nStage times:\n"
+               "    stage                 seconds    share us/particle-step\n"
+               "    neighbours             2.0000    20.0%           1.0000\n"
+               "    solve                  8.0000    80.0%           4.0000\n"
+               "    total                 10.0000   100.0%           5.0000\n"
+               "Fluid particle-steps: 2e+06, 160000 per second, 6.25 us per particle-step\n"
+               "Particles removed (left the domain): 3; pressure solves not converged: 1\n")
+        with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
+            f.write(log)
+        try:
+            summary = readers.read_solver_log(f.name)
+        finally:
+            os.unlink(f.name)
+        self.assertEqual(summary["steps"], 100)
+        self.assertEqual(summary["wallTime"], 12.5)
+        self.assertEqual(summary["stages"], {"neighbours": 2.0, "solve": 8.0})
+        self.assertEqual(summary["usPerParticleStep"], 6.25)
+        self.assertEqual((summary["removed"], summary["failedSolves"]), (3, 1))
+
+    def test_unfinished_solver_log_is_named(self):
+        with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
+            f.write("Time = 0.001 deltaT = 0.001\n")
+        try:
+            with self.assertRaisesRegex(ValueError, r"\.log: no run summary"):
+                readers.read_solver_log(f.name)
+        finally:
+            os.unlink(f.name)
+
+    def test_martin_moyce_front_starts_at_the_column_width(self):
+        t, z = readers.martin_moyce_front()
+        self.assertGreater(z[0], 1.0)
+        self.assertLess(z[0], 1.3)
+        self.assertEqual(metrics.largest_retreat(z), 0.0)
 
     def test_lobovsky_sensor_one_rises_where_the_data_readme_says(self):
         t, p = readers.lobovsky_pressure(1)

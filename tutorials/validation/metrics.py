@@ -102,3 +102,38 @@ def sloshing_first_mode_period(length, depth, g=9.81):
     """Linear first-mode period of a rectangular tank: 2 pi / sqrt(g k tanh(k h)), k = pi / L."""
     k = math.pi / length
     return 2 * math.pi / math.sqrt(g * k * math.tanh(k * depth))
+
+
+def time_average(t, y, start, end):
+    """Mean of the piecewise-linear series over [start, end] (clipped to the series), by the
+    trapezoidal rule, so uneven time steps are weighted by their length."""
+    lo, hi = max(start, t[0]), min(end, t[-1])
+    if hi <= lo:
+        raise ValueError("the series does not cover [%g, %g]" % (start, end))
+    points = [(lo, interpolate(t, y, lo))]
+    points += [(tk, yk) for tk, yk in zip(t, y) if lo < tk < hi]
+    points.append((hi, interpolate(t, y, hi)))
+    area = sum((b[0] - a[0]) * (a[1] + b[1]) / 2 for a, b in zip(points, points[1:]))
+    return area / (hi - lo)
+
+
+def largest_retreat(y):
+    """How far the series falls below its running maximum at worst: 0 for a series that
+    never goes back (a surge front that only advances)."""
+    highest, retreat = -math.inf, 0.0
+    for value in y:
+        highest = max(highest, value)
+        retreat = max(retreat, highest - value)
+    return retreat
+
+
+def pareto_front(points):
+    """Indices of the (cost, error) points that no other point beats in both: cheaper or as
+    cheap and at least as accurate, one of them strictly. Sorted by cost."""
+    front = []
+    for i, (cost, error) in enumerate(points):
+        dominated = any(c <= cost and e <= error and (c < cost or e < error)
+                        for j, (c, e) in enumerate(points) if j != i)
+        if not dominated:
+            front.append(i)
+    return sorted(front, key=lambda i: points[i][0])

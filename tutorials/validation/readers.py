@@ -30,10 +30,48 @@ def read_columns(path):
 
 
 def read_probes(path):
-    """A scalar sampler file (`# Probe i (x y z)` lines, a `# Time` header, then rows):
-    returns (times, [series per probe]) with NaN where the sampler wrote NaN."""
-    columns = read_columns(path)
-    return columns[0], columns[1:]
+    """A sampler file (`# Probe i (x y z)` lines, a `# Time` header, then rows): returns
+    (times, [series per probe]) with NaN where the sampler wrote NaN. Vector fields, written
+    as `(x y z)`, give a series of (x, y, z) tuples per probe."""
+    with open(path) as stream:
+        vector = any("(" in line for line in stream if not line.startswith("#"))
+    if not vector:
+        columns = read_columns(path)
+        return columns[0], columns[1:]
+    times, series = [], None
+    with open(path) as stream:
+        for number, line in enumerate(stream, 1):
+            if line.startswith("#") or not line.strip():
+                continue
+            head, _, rest = line.partition("(")
+            groups = [group.split() for group in ("(" + rest).replace("(", " ").split(")")[:-1]]
+            try:
+                row = [tuple(float(word) for word in group) for group in groups]
+                times.append(float(head))
+            except ValueError:
+                raise ValueError("%s:%d: expected a time and (x y z) vectors, found '%s'"
+                                 % (path, number, line.strip()))
+            if series is None:
+                series = [[] for _ in row]
+            if len(row) != len(series) or any(len(v) != 3 for v in row):
+                raise ValueError("%s:%d: expected %d vectors of 3 components"
+                                 % (path, number, len(series)))
+            for column, value in zip(series, row):
+                column.append(value)
+    return times, series
+
+
+def probe_locations(case, name, field):
+    """The (x, y, z) of each `# Probe i (x y z)` header line of the sampler's first file."""
+    root = os.path.join(case, "postProcessing", name)
+    first = sorted(os.listdir(root), key=float)[0]
+    locations = []
+    with open(os.path.join(root, first, field)) as stream:
+        for line in stream:
+            if line.startswith("# Probe") or line.startswith("# Gauge"):
+                inside = line[line.index("(") + 1:line.index(")")]
+                locations.append(tuple(float(word) for word in inside.split()))
+    return locations
 
 
 def sampler_series(case, name, field):
@@ -72,3 +110,40 @@ def lobovsky_pressure(sensor):
                         "Fig18_peak_event_5_sensors_%d.dat" % LOBOVSKY_SENSOR_FILES[sensor])
     t, p = read_columns(path)
     return t, p
+
+
+def martin_moyce_front(name="pysph_mm_n2eq2_a2.25in_fig3.dat"):
+    """Measured surge front Z = z/a against T = t sqrt(2g/a), n^2 = 2 (data README)."""
+    t, z = read_columns(os.path.join(shared_data_dir(), "martin_moyce1952", name))
+    return t, z
+
+
+def read_solver_log(path):
+    """The summary mpsSolve prints at the end of its log: wall time, steps, the per-stage
+    seconds, fluid particle-steps, us per particle-step, removed particles and failed
+    solves. A log without the summary (a run that stopped) is an error naming the file."""
+    summary = {"stages": {}}
+    in_stages = False
+    with open(path) as stream:
+        for line in stream:
+            words = line.split()
+            if line.startswith("ExecutionTime = "):
+                summary["wallTime"] = float(words[2])
+                summary["steps"] = int(words[4].lstrip("("))
+                summary["stages"] = {}
+                in_stages = False
+            elif line.startswith("Stage times:"):
+                in_stages = True
+            elif in_stages and len(words) == 4 and words[0] not in ("stage", "total"):
+                summary["stages"][words[0]] = float(words[1])
+            elif line.startswith("Fluid particle-steps: "):
+                in_stages = False
+                summary["particleSteps"] = float(words[2].rstrip(","))
+                summary["usPerParticleStep"] = float(words[-4])
+            elif line.startswith("Particles removed"):
+                summary["removed"] = int(line.split(":")[1].split(";")[0])
+                summary["failedSolves"] = int(line.rsplit(":", 1)[1])
+    if "usPerParticleStep" not in summary:
+        raise ValueError("%s: no run summary (expected 'ExecutionTime = ...' and "
+                         "'Fluid particle-steps: ...' lines): did the run finish?" % path)
+    return summary

@@ -1,0 +1,62 @@
+"""The tutorials run to completion on copies with a shorter end time and a coarser l0, each
+showing its key physics: hydrostatic pressure, the impact at P1, a surge front that only
+advances, and sloshing at the forcing period. The runs go to a temporary folder."""
+
+import math
+import os
+import shutil
+import tempfile
+import unittest
+
+import caseMetrics
+import metrics
+import variants
+
+
+class Tutorials(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.scratch = tempfile.mkdtemp(prefix="mps-tutorials-")
+        os.environ["MPS_SCRATCH_DIR"] = cls.scratch
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.scratch, ignore_errors=True)
+
+    def test_hydrostatic_pressure(self):
+        folder = variants.run("hydrostatic", l0=0.02, end_time=0.5)
+        m = caseMetrics.hydrostatic(folder)
+        # Bed and probes within 5 % of rho g H of the hydrostatic pressure, averaged over
+        # the second half of the run; the water stays nearly at rest.
+        self.assertLess(abs(m["bedError"]), 0.05)
+        for error in m["probeErrors"]:
+            self.assertLess(abs(error), 0.05)
+        self.assertLess(m["speedRms"], 0.1 * m["speedScale"])
+
+    def test_dam_break_impact_at_P1(self):
+        folder = variants.run("damBreak", l0=0.02, end_time=0.6)
+        m = caseMetrics.damBreak(folder)
+        # The surge reaches the wall near the measured first rise, with a positive peak.
+        self.assertLess(abs(m["riseError"]), 0.4)
+        self.assertGreater(m["peaks"][1], 0.5)
+
+    def test_martin_moyce_front_advances(self):
+        folder = variants.run("damBreakMartinMoyce", l0=0.01, end_time=0.15)
+        T, Z = caseMetrics.martinMoyce_series(folder)
+        l0 = caseMetrics.case_l0(folder)
+        # The front only advances (within the l0/2 of a particle), and has moved by T = 2.
+        self.assertLess(metrics.largest_retreat(Z), 0.5 * l0 / caseMetrics.MARTIN_MOYCE_WIDTH)
+        self.assertGreater(metrics.interpolate(T, Z, 2.0), 1.5)
+
+    def test_sloshing_follows_the_forcing_period(self):
+        folder = variants.run("sloshing", l0=0.01, end_time=4.0)
+        m = caseMetrics.sloshing(folder, skip=1.3)
+        forcing = 2 * math.pi / 4.8332
+        t, heights = m["elevation"]
+        left = [h for tk, h in zip(t, heights[0]) if tk > 1.3]
+        self.assertGreater(max(left) - min(left), 0.02)   # it oscillates, by centimetres
+        self.assertAlmostEqual(m["period"] / forcing, 1.0, delta=0.1)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,140 @@
+"""The accuracy metrics of each tutorial, computed from a finished run's postProcessing
+output: the validation scripts print and plot them, the study tabulates them, and the
+tutorial tests assert on them, so all three measure the same thing.
+
+Description
+    damBreak(folder)      first-impact peaks P* at P1-P4 against Lobovsky et al.'s medians,
+                          first rise at P1 against the measured run, RMS error of P*(t*)
+                          at P1 over t* in [2, 7], pressure noise at P1 (P* minus its
+                          moving average over NOISE_WINDOW, RMS over NOISE_SPAN) beside
+                          the same figure of the measured run.
+    martinMoyce(folder)   surge front Z(T) against Martin & Moyce (1952), RMS error, and
+                          how far the front ever falls back.
+    hydrostatic(folder)   bed pressure against rho g (H - l0/2) (the first fluid layer's
+                          depth) averaged over the second half of the run, the probes'
+                          pressure against rho g (H - y), and the RMS probe speed.
+    sloshing(folder)      period of the free-surface elevation beside the left wall, the
+                          largest pressure at each wall sensor and when it happens.
+    Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
+
+Usage
+    m = caseMetrics.damBreak("/tmp/mps-runs/damBreak-l00.01-default")
+    print(m["peaks"][1], m["riseError"], m["rmsP1"])
+"""
+
+import math
+import os
+import re
+
+import metrics
+import readers
+import reference
+
+G = 9.81
+
+# Low-pass of the pressure-noise figure: a moving average over 0.1 in t* (17 ms at H = 0.3 m),
+# longer than a single-step spike, shorter than the run-up after the impact; the RMS of
+# P* minus it is taken over t* in [3, 5], after the first impact, before the returning wave.
+NOISE_WINDOW = 0.1
+NOISE_SPAN = (3.0, 5.0)
+# First-impact peaks are searched over t* in [2, 4]; the RMS error of P1 over [2, 7].
+PEAK_SPAN = (2.0, 4.0)
+RMS_SPAN = (2.0, 7.0)
+
+MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
+HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
+HYDROSTATIC_RHO = 1000.0
+SLOSHING_RHO = 1000.0
+
+
+def case_l0(folder):
+    """The particle spacing the run was generated with (constant/lattice)."""
+    path = os.path.join(folder, "constant", "lattice")
+    with open(path) as stream:
+        match = re.search(r"^\s*l0\s+([^;\s]+)\s*;", stream.read(), re.MULTILINE)
+    if not match:
+        raise ValueError("%s: no 'l0 <value>;' entry" % path)
+    return float(match.group(1))
+
+
+def damBreak_series(folder):
+    """(t*, [P* at P1..P4]) of a dam-break run."""
+    t, pressures = readers.sampler_series(folder, "pressure", "p")
+    scale = reference.LOBOVSKY_RHO * G * reference.LOBOVSKY_H
+    time_scale = math.sqrt(G / reference.LOBOVSKY_H)
+    return [tk * time_scale for tk in t], [[p / scale for p in series] for series in pressures]
+
+
+def damBreak(folder):
+    t, pressures = damBreak_series(folder)
+    result = {"peaks": {}, "peakRatio": {}}
+    for sensor, series in enumerate(pressures, 1):
+        found = metrics.peak(t, series, *PEAK_SPAN)
+        result["peaks"][sensor] = found[1] if found else math.nan
+        result["peakRatio"][sensor] = result["peaks"][sensor] / reference.LOBOVSKY_PEAKS[sensor][0]
+    p1 = [0.0 if math.isnan(p) else p for p in pressures[0]]   # a dry sensor reads no pressure
+    rise = metrics.first_rise(t, p1, reference.LOBOVSKY_RISE_THRESHOLD)
+    result["rise"] = rise if rise is not None else math.nan
+    result["riseError"] = result["rise"] - reference.LOBOVSKY_FIRST_RISE
+    t_ref, p_ref = readers.lobovsky_pressure(1)
+    result["rmsP1"] = metrics.rms_error(t, p1, t_ref, p_ref, *RMS_SPAN)
+    result["noiseP1"] = metrics.noise_rms(t, p1, NOISE_WINDOW, *NOISE_SPAN)
+    result["measuredNoiseP1"] = damBreak_measured_noise()
+    return result
+
+
+def martinMoyce_series(folder):
+    """(T, Z) of a column-collapse run: T = t sqrt(2g/a), Z = z/a."""
+    t, (front, _height) = readers.sampler_series(folder, "front", "surgeFront")
+    a = MARTIN_MOYCE_WIDTH
+    return [tk * math.sqrt(2 * G / a) for tk in t], [z / a for z in front]
+
+
+def martinMoyce(folder):
+    T, Z = martinMoyce_series(folder)
+    T_ref, Z_ref = readers.martin_moyce_front()
+    return {"frontRms": metrics.rms_error(T, Z, T_ref, Z_ref),
+            "retreat": metrics.largest_retreat(Z),
+            "finalT": T[-1], "finalZ": Z[-1]}
+
+
+def hydrostatic(folder):
+    l0 = case_l0(folder)
+    t_bed, (bed,) = readers.sampler_series(folder, "bed", "p")
+    end = t_bed[-1]
+    scale = HYDROSTATIC_RHO * G * HYDROSTATIC_DEPTH
+    expected_bed = HYDROSTATIC_RHO * G * (HYDROSTATIC_DEPTH - l0 / 2)
+    bed_mean = metrics.time_average(t_bed, bed, end / 2, end)
+    t, pressures = readers.sampler_series(folder, "pressure", "p")
+    heights = [y for _x, y, _z in readers.probe_locations(folder, "pressure", "p")]
+    probe_errors = [(metrics.time_average(t, p, end / 2, end) - HYDROSTATIC_RHO * G * (HYDROSTATIC_DEPTH - y))
+                    / scale for p, y in zip(pressures, heights)]
+    t_u, velocities = readers.sampler_series(folder, "pressure", "U")
+    speeds = [math.sqrt(ux * ux + uy * uy + uz * uz)
+              for series in velocities for tk, (ux, uy, uz) in zip(t_u, series) if tk >= end / 2]
+    return {"bedError": (bed_mean - expected_bed) / scale,
+            "bedHistory": (t_bed, [p / scale for p in bed]),
+            "probeErrors": probe_errors,
+            "speedRms": math.sqrt(sum(s * s for s in speeds) / len(speeds)),
+            "speedScale": math.sqrt(G * HYDROSTATIC_DEPTH)}
+
+
+def sloshing(folder, skip=0.0):
+    """`skip`: the start-up time left out of the period (the forced response settles)."""
+    t_gauge, heights = readers.sampler_series(folder, "gauges", "height")
+    kept = [(tk, h) for tk, h in zip(t_gauge, heights[0]) if tk >= skip]
+    period = metrics.mean_period([k[0] for k in kept], [k[1] for k in kept])
+    t_p, pressures = readers.sampler_series(folder, "pressure", "p")
+    maxima = []
+    for series in pressures:
+        found = metrics.peak(t_p, series, -math.inf, math.inf)
+        maxima.append(found if found else (math.nan, math.nan))
+    return {"period": period if period is not None else math.nan,
+            "elevation": (t_gauge, heights), "pressure": (t_p, pressures),
+            "maxima": maxima}
+
+
+def damBreak_measured_noise():
+    """The noise figure of the measured run at P1, the floor a simulation can be held to."""
+    t_ref, p_ref = readers.lobovsky_pressure(1)
+    return metrics.noise_rms(t_ref, p_ref, NOISE_WINDOW, *NOISE_SPAN)

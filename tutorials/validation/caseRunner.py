@@ -1,0 +1,107 @@
+"""Runs a copy of a tutorial with some dictionary entries changed: the study, the validation
+scripts and the tutorial tests all use it, so a run means the same everywhere.
+
+Description
+    A run is a copy of the tutorial's system/ and constant/ inputs in its own folder, with
+    entries replaced in place (`key value;` lines, first occurrence, so comments and
+    layout stay), then mpsGenerate and mpsSolve (and any further tools) writing
+    log.<tool>. A finished run leaves `run.json` with the changes it was made with; asking
+    again for the same run with the same changes reuses it instead of solving again.
+
+Usage
+    import caseRunner
+    changes = {"system/generateDict": {"l0": "0.02"}, "system/controlDict": {"endTime": "0.6"}}
+    folder = caseRunner.run_case("tutorials/damBreak", "/tmp/runs/damBreak-coarse", changes)
+    log = readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+
+PROJECT_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+
+def scratch_dir():
+    """Where runs live: $MPS_SCRATCH_DIR, else mps-runs in the system's temporary folder."""
+    return os.environ.get("MPS_SCRATCH_DIR", os.path.join(tempfile.gettempdir(), "mps-runs"))
+
+
+def tool_environment():
+    """The environment with the suite's tools on PATH: $MPS_BINARY_DIR, else build/bin."""
+    env = dict(os.environ)
+    binaries = env.get("MPS_BINARY_DIR", os.path.join(PROJECT_DIR, "build", "bin"))
+    env["PATH"] = binaries + os.pathsep + env.get("PATH", "")
+    return env
+
+
+def set_entry(path, key, value):
+    """Replaces the value of the first `key value;` line of a dictionary file."""
+    with open(path) as stream:
+        text = stream.read()
+    pattern = re.compile(r"^(\s*%s\s+)[^;]*;" % re.escape(key), re.MULTILINE)
+    changed, count = pattern.subn(lambda match: match.group(1) + value + ";", text, count=1)
+    if count == 0:
+        raise KeyError("%s: no entry '%s' to change (expected a line '%s <value>;')"
+                       % (path, key, key))
+    with open(path, "w") as stream:
+        stream.write(changed)
+
+
+def prepare_case(tutorial, folder, changes):
+    """Copies the tutorial's inputs into a fresh `folder` and applies `changes`:
+    {relative file: {key: value}}, or {relative file: callable(text) -> text}."""
+    if os.path.exists(folder):
+        shutil.rmtree(folder)
+    for part in ("system", "constant"):
+        shutil.copytree(os.path.join(tutorial, part), os.path.join(folder, part),
+                        ignore=shutil.ignore_patterns("lattice"))
+    for name, change in changes.items():
+        path = os.path.join(folder, name)
+        if callable(change):
+            with open(path) as stream:
+                text = stream.read()
+            with open(path, "w") as stream:
+                stream.write(change(text))
+        else:
+            for key, value in change.items():
+                set_entry(path, key, value)
+
+
+def run_tool(folder, tool, *arguments):
+    """Runs one tool on the case, writing log.<tool>; a failure raises with the log's end."""
+    log_path = os.path.join(folder, "log." + tool)
+    with open(log_path, "w") as log:
+        status = subprocess.call([tool, "-case", folder] + list(arguments), stdout=log,
+                                 stderr=subprocess.STDOUT, env=tool_environment())
+    if status != 0:
+        with open(log_path) as log:
+            tail = "".join(log.readlines()[-15:])
+        raise RuntimeError("%s failed on %s (exit code %d); end of %s:\n%s"
+                           % (tool, folder, status, log_path, tail))
+
+
+def _fingerprint(changes):
+    return {name: (change.__name__ if callable(change) else change)
+            for name, change in changes.items()}
+
+
+def run_case(tutorial, folder, changes, tools=("mpsGenerate", "mpsSolve"), reuse=True):
+    """Prepares and runs the case in `folder` unless a finished run with the same changes is
+    there already (and `reuse`); returns the folder."""
+    record = os.path.join(folder, "run.json")
+    wanted = {"tutorial": os.path.abspath(tutorial), "changes": _fingerprint(changes),
+              "tools": list(tools)}
+    if reuse and os.path.isfile(record):
+        with open(record) as stream:
+            if json.load(stream) == wanted:
+                return folder
+    prepare_case(tutorial, folder, changes)
+    for tool in tools:
+        run_tool(folder, tool)
+    with open(record, "w") as stream:
+        json.dump(wanted, stream, indent=1)
+    return folder

@@ -1,0 +1,102 @@
+"""The settings the study weighs, as changes to a tutorial's dictionaries, and where each
+run of a tutorial at a resolution and setting lives, so the study and the validation
+scripts share runs instead of repeating them.
+
+Description
+    Every tutorial has the same system/mpsSchemes, system/mpsSolution and
+    constant/mpsModels layout, so one variant applies to any of them. A model is taken off
+    the `models (...)` list by name, leaving the tutorial's other models (frameAcceleration
+    in sloshing) in place.
+
+Usage
+    changes = variants.changes("noShifting", l0=0.01, end_time=0.6)
+    folder = variants.run_folder("damBreak", 0.01, "noShifting")
+"""
+
+import os
+import re
+
+import caseRunner
+
+
+def without_model(model):
+    """A change of constant/mpsModels that removes `model` from the models list."""
+    def change(text):
+        pattern = re.compile(r"^(\s*models\s*\()([^)]*)\)", re.MULTILINE)
+        match = pattern.search(text)
+        if not match or model not in match.group(2).split():
+            raise KeyError("constant/mpsModels: no model '%s' in the models list to remove" % model)
+        kept = " ".join(word for word in match.group(2).split() if word != model)
+        return text[:match.start()] + match.group(1) + kept + ")" + text[match.end():]
+    change.__name__ = "without_" + model
+    return change
+
+
+def _schemes(key, value):
+    return {"system/mpsSchemes": {key: value}}
+
+
+# name -> (what it changes, the changes)
+VARIANTS = {
+    "default": ("the tutorial's settings", {}),
+    "numberDensitySurface": ("freeSurface numberDensity (beta 0.97) instead of coveredCircle",
+                             _schemes("freeSurface", "numberDensity")),
+    "dummyWalls": ("wallBoundary dummyParticles instead of neumann",
+                   _schemes("wallBoundary", "dummyParticles")),
+    "noECS": ("densityErrorCompensation no", _schemes("densityErrorCompensation", "no")),
+    "noShifting": ("shifting model off", {"constant/mpsModels": without_model("shifting")}),
+    "noCollision": ("collision model off", {"constant/mpsModels": without_model("collision")}),
+    "tolerance1e-4": ("pressure tolerance 1e-4 instead of 1e-8",
+                      {"system/mpsSolution": {"tolerance": "1e-4"}}),
+    "tolerance1e-6": ("pressure tolerance 1e-6 instead of 1e-8",
+                      {"system/mpsSolution": {"tolerance": "1e-6"}}),
+    "cellLinked": ("neighbourSearch cellLinked instead of smallCellVerlet",
+                   _schemes("neighbourSearch", "cellLinked")),
+}
+
+
+def changes(variant, l0=None, end_time=None):
+    """The dictionary changes of `variant`, plus the resolution and end time if given."""
+    if variant not in VARIANTS:
+        raise KeyError("unknown variant '%s'; valid variants: %s" % (variant, " ".join(VARIANTS)))
+    result = {name: (dict(change) if isinstance(change, dict) else change)
+              for name, change in VARIANTS[variant][1].items()}
+    if l0 is not None:
+        result.setdefault("system/generateDict", {})["l0"] = "%g" % l0
+    if end_time is not None:
+        result.setdefault("system/controlDict", {})["endTime"] = "%g" % end_time
+    return result
+
+
+def run_folder(tutorial_name, l0, variant, end_time=None):
+    """The scratch folder of one run: <scratch>/<tutorial>-l0<l0>[-end<t>]-<variant>."""
+    end = "" if end_time is None else "-end%g" % end_time
+    return os.path.join(caseRunner.scratch_dir(), "%s-l0%g%s-%s" % (tutorial_name, l0, end, variant))
+
+
+def tutorial_dir(name):
+    return os.path.join(caseRunner.PROJECT_DIR, "tutorials", name)
+
+
+def tutorial_l0(name):
+    """The spacing the tutorial itself is generated with (its system/generateDict)."""
+    path = os.path.join(tutorial_dir(name), "system", "generateDict")
+    with open(path) as stream:
+        match = re.search(r"^\s*l0\s+([^;\s]+)\s*;", stream.read(), re.MULTILINE)
+    if not match:
+        raise ValueError("%s: no 'l0 <value>;' entry" % path)
+    return float(match.group(1))
+
+
+def run(tutorial_name, l0=None, variant="default", end_time=None, reuse=True, extra_changes=None,
+        label=None):
+    """Runs (or reuses) one tutorial at one resolution (default: the tutorial's) and setting;
+    `extra_changes` are applied on top, `label` then names the run instead of `variant`.
+    Returns the run's folder."""
+    l0 = tutorial_l0(tutorial_name) if l0 is None else l0
+    change_set = changes(variant, l0, end_time)
+    for name, change in (extra_changes or {}).items():
+        change_set[name] = change
+    folder = run_folder(tutorial_name, l0, label or variant, end_time)
+    print("%s l0 = %g, %s: %s" % (tutorial_name, l0, label or variant, folder), flush=True)
+    return caseRunner.run_case(tutorial_dir(tutorial_name), folder, change_set, reuse=reuse)
