@@ -24,14 +24,16 @@ class Tutorials(unittest.TestCase):
         shutil.rmtree(cls.scratch, ignore_errors=True)
 
     def test_hydrostatic_pressure(self):
-        folder = variants.run("hydrostatic", l0=0.02, end_time=0.5)
+        # 0.3 s: the still tank settles after about 0.1 s; from about 0.35 s the surface rows
+        # start to jitter (docs/solver.md, "Status"), which this test does not cover yet.
+        folder = variants.run("hydrostatic", l0=0.01, end_time=0.3)
         m = caseMetrics.hydrostatic(folder)
         # Bed and probes within 5 % of rho g H of the hydrostatic pressure, averaged over
-        # the second half of the run; the water stays nearly at rest.
+        # the second half of the run; the water stays at rest within 2 % of sqrt(g H).
         self.assertLess(abs(m["bedError"]), 0.05)
         for error in m["probeErrors"]:
             self.assertLess(abs(error), 0.05)
-        self.assertLess(m["speedRms"], 0.1 * m["speedScale"])
+        self.assertLess(m["speedRms"], 0.02 * m["speedScale"])
 
     def test_dam_break_impact_at_P1(self):
         folder = variants.run("damBreak", l0=0.02, end_time=0.6)

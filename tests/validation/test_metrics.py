@@ -91,6 +91,17 @@ class Period(unittest.TestCase):
         t, y = sampled(lambda x: 5 + math.sin(2 * math.pi * x / 1.3 + 0.4), 0, 13, 13001)
         self.assertAlmostEqual(metrics.mean_period(t, y), 1.3, places=4)
 
+    def test_band_ignores_noise_around_the_mean(self):
+        # A 1.3 s oscillation with a fast ripple that crosses the mean many times per period.
+        t, y = sampled(lambda x: math.sin(2 * math.pi * x / 1.3) + 0.2 * math.sin(2 * math.pi * 40 * x),
+                       0, 13, 26001)
+        self.assertLess(metrics.mean_period(t, y), 0.5)
+        self.assertAlmostEqual(metrics.mean_period(t, y, band=0.5), 1.3, delta=0.01)
+
+    def test_standard_deviation_of_a_sine(self):
+        t, y = sampled(lambda x: 3 + 2 * math.sin(2 * math.pi * x), 0, 1, 100001)
+        self.assertAlmostEqual(metrics.standard_deviation(y), 2 / math.sqrt(2), places=4)
+
     def test_first_mode_deep_and_shallow_limits(self):
         # Deep water: T = 2 pi / sqrt(g k); shallow water: T = 2 L / sqrt(g h).
         self.assertAlmostEqual(metrics.sloshing_first_mode_period(1.0, 50.0),

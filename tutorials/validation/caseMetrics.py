@@ -13,8 +13,9 @@ Description
     hydrostatic(folder)   bed pressure against rho g (H - l0/2) (the first fluid layer's
                           depth) averaged over the second half of the run, the probes'
                           pressure against rho g (H - y), and the RMS probe speed.
-    sloshing(folder)      period of the free-surface elevation beside the left wall, the
-                          largest pressure at each wall sensor and when it happens.
+    sloshing(folder)      period of the first-mode elevation (half the difference of the
+                          gauges beside the two walls, smoothed), the largest pressure at
+                          each wall sensor and when it happens.
     Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
 
 Usage
@@ -44,7 +45,7 @@ RMS_SPAN = (2.0, 7.0)
 MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
 HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
 HYDROSTATIC_RHO = 1000.0
-SLOSHING_RHO = 1000.0
+SLOSHING_SMOOTHING = 0.1  # s, against the wave gauges' one-particle jitter; the period is 1.3 s
 
 
 def case_l0(folder):
@@ -119,19 +120,31 @@ def hydrostatic(folder):
             "speedScale": math.sqrt(G * HYDROSTATIC_DEPTH)}
 
 
+def sloshing_mode(folder):
+    """(t, first-mode elevation): half the difference of the gauges beside the left and
+    right walls (the first mode is antisymmetric, the second symmetric), moving average over
+    SLOSHING_SMOOTHING against the gauges' one-particle jitter."""
+    t, heights = readers.sampler_series(folder, "gauges", "height")
+    difference = [(left - right) / 2 for left, right in zip(heights[0], heights[-1])]
+    return t, metrics.moving_average(t, difference, SLOSHING_SMOOTHING)
+
+
 def sloshing(folder, skip=0.0):
     """`skip`: the start-up time left out of the period (the forced response settles)."""
-    t_gauge, heights = readers.sampler_series(folder, "gauges", "height")
-    kept = [(tk, h) for tk, h in zip(t_gauge, heights[0]) if tk >= skip]
-    period = metrics.mean_period([k[0] for k in kept], [k[1] for k in kept])
+    t, mode = sloshing_mode(folder)
+    kept = [(tk, h) for tk, h in zip(t, mode) if tk >= skip]
+    elevation = [k[1] for k in kept]
+    # Crossings count only after the mode has been half a standard deviation below its mean.
+    period = metrics.mean_period([k[0] for k in kept], elevation,
+                                 band=0.5 * metrics.standard_deviation(elevation))
     t_p, pressures = readers.sampler_series(folder, "pressure", "p")
     maxima = []
     for series in pressures:
         found = metrics.peak(t_p, series, -math.inf, math.inf)
         maxima.append(found if found else (math.nan, math.nan))
     return {"period": period if period is not None else math.nan,
-            "elevation": (t_gauge, heights), "pressure": (t_p, pressures),
-            "maxima": maxima}
+            "mode": (t, mode), "elevation": readers.sampler_series(folder, "gauges", "height"),
+            "pressure": (t_p, pressures), "maxima": maxima}
 
 
 def damBreak_measured_noise():

@@ -53,7 +53,8 @@ def set_entry(path, key, value):
 
 def prepare_case(tutorial, folder, changes):
     """Copies the tutorial's inputs into a fresh `folder` and applies `changes`:
-    {relative file: {key: value}}, or {relative file: callable(text) -> text}."""
+    {relative file: {key: value}}, {relative file: callable(text) -> text}, or a list of
+    these applied in order."""
     if os.path.exists(folder):
         shutil.rmtree(folder)
     for part in ("system", "constant"):
@@ -61,14 +62,15 @@ def prepare_case(tutorial, folder, changes):
                         ignore=shutil.ignore_patterns("lattice"))
     for name, change in changes.items():
         path = os.path.join(folder, name)
-        if callable(change):
-            with open(path) as stream:
-                text = stream.read()
-            with open(path, "w") as stream:
-                stream.write(change(text))
-        else:
-            for key, value in change.items():
-                set_entry(path, key, value)
+        for step in (change if isinstance(change, list) else [change]):
+            if callable(step):
+                with open(path) as stream:
+                    text = stream.read()
+                with open(path, "w") as stream:
+                    stream.write(step(text))
+            else:
+                for key, value in step.items():
+                    set_entry(path, key, value)
 
 
 def run_tool(folder, tool, *arguments):
@@ -85,8 +87,11 @@ def run_tool(folder, tool, *arguments):
 
 
 def _fingerprint(changes):
-    return {name: (change.__name__ if callable(change) else change)
-            for name, change in changes.items()}
+    def describe(change):
+        if isinstance(change, list):
+            return [describe(step) for step in change]
+        return change.__name__ if callable(change) else change
+    return {name: describe(change) for name, change in changes.items()}
 
 
 def run_case(tutorial, folder, changes, tools=("mpsGenerate", "mpsSolve"), reuse=True):

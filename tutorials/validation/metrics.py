@@ -84,18 +84,29 @@ def noise_rms(t, y, window, start=-math.inf, end=math.inf):
     return math.sqrt(sum(squares) / len(squares))
 
 
-def mean_period(t, y):
+def mean_period(t, y, band=0.0):
     """Mean period from the upward crossings of the series' mean, interpolated in time;
-    None when there are fewer than two crossings."""
+    None when there are fewer than two crossings. With `band` > 0 a crossing counts only
+    after the series has been more than `band` below the mean since the last one, so noise
+    around the mean does not add crossings (a Schmitt trigger)."""
     mean = sum(y) / len(y)
     crossings = []
+    armed = band <= 0
     for k in range(1, len(y)):
         a, b = y[k - 1] - mean, y[k] - mean
-        if a < 0 <= b:
+        if a < -band:
+            armed = True
+        if armed and a < 0 <= b:
             crossings.append(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a))
+            armed = band <= 0
     if len(crossings) < 2:
         return None
     return (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+
+
+def standard_deviation(y):
+    mean = sum(y) / len(y)
+    return math.sqrt(sum((v - mean) ** 2 for v in y) / len(y))
 
 
 def sloshing_first_mode_period(length, depth, g=9.81):

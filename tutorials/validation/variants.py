@@ -96,7 +96,7 @@ def run(tutorial_name, l0=None, variant="default", end_time=None, reuse=True, ex
     l0 = tutorial_l0(tutorial_name) if l0 is None else l0
     change_set = changes(variant, l0, end_time)
     for name, change in (extra_changes or {}).items():
-        change_set[name] = change
+        change_set[name] = [change_set[name], change] if name in change_set else change
     folder = run_folder(tutorial_name, l0, label or variant, end_time)
     print("%s l0 = %g, %s: %s" % (tutorial_name, l0, label or variant, folder), flush=True)
     return caseRunner.run_case(tutorial_dir(tutorial_name), folder, change_set, reuse=reuse)
