@@ -167,7 +167,8 @@ class Readers(unittest.TestCase):
             os.unlink(f.name)
 
     def test_solver_log_summary(self):
-        log = ("Time = 0.001 deltaT = 0.001\n\nExecutionTime = 12.5 s  (100 steps)\nStage times:\n"
+        log = ("Starting from time 0 (step 0): 450 fluid, 142 wall, 296 dummy particles\n"
+               "Time = 0.001 deltaT = 0.001\n\nExecutionTime = 12.5 s  (100 steps)\nStage times:\n"
                "    stage                 seconds    share us/particle-step\n"
                "    neighbours             2.0000    20.0%           1.0000\n"
                "    solve                  8.0000    80.0%           4.0000\n"
@@ -185,6 +186,7 @@ class Readers(unittest.TestCase):
         self.assertEqual(summary["stages"], {"neighbours": 2.0, "solve": 8.0})
         self.assertEqual(summary["usPerParticleStep"], 6.25)
         self.assertEqual((summary["removed"], summary["failedSolves"]), (3, 1))
+        self.assertEqual(summary["fluidParticles"], 450)
 
     def test_unfinished_solver_log_is_named(self):
         with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:

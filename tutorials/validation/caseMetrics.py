@@ -42,10 +42,22 @@ NOISE_SPAN = (3.0, 5.0)
 PEAK_SPAN = (2.0, 4.0)
 RMS_SPAN = (2.0, 7.0)
 
+LOST_LIMIT = 0.05          # a run that loses more of its fluid particles is unstable
+
 MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
 HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
 HYDROSTATIC_RHO = 1000.0
 SLOSHING_SMOOTHING = 0.1  # s, against the wave gauges' one-particle jitter; the period is 1.3 s
+
+
+def stability(folder):
+    """'ok', or 'unstable: lost N of M fluid particles' when the run lost more than
+    LOST_LIMIT of them (its metrics then describe what is left, not the case)."""
+    log = readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))
+    removed, fluid = log.get("removed", 0), log["fluidParticles"]
+    if removed <= LOST_LIMIT * fluid:
+        return "ok"
+    return "unstable: lost %d of %d fluid particles" % (removed, fluid)
 
 
 def case_l0(folder):

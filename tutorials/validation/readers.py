@@ -121,13 +121,15 @@ def martin_moyce_front(name="pysph_mm_n2eq2_a2.25in_fig3.dat"):
 def read_solver_log(path):
     """The summary mpsSolve prints at the end of its log: wall time, steps, the per-stage
     seconds, fluid particle-steps, us per particle-step, removed particles and failed
-    solves. A log without the summary (a run that stopped) is an error naming the file."""
+    solves, and the fluid particles it started with. A log without the summary (a run that stopped) is an error naming the file."""
     summary = {"stages": {}}
     in_stages = False
     with open(path) as stream:
         for line in stream:
             words = line.split()
-            if line.startswith("ExecutionTime = "):
+            if line.startswith("Starting from time ") and " fluid, " in line:
+                summary["fluidParticles"] = int(line.split(":")[1].split()[0])
+            elif line.startswith("ExecutionTime = "):
                 summary["wallTime"] = float(words[2])
                 summary["steps"] = int(words[4].lstrip("("))
                 summary["stages"] = {}
