@@ -1,5 +1,6 @@
 """Metrics of tutorials/validation on synthetic series whose answers are known."""
 
+import contextlib
 import math
 import os
 import tempfile
@@ -8,6 +9,17 @@ import unittest
 import metrics
 import readers
 import reference
+
+
+@contextlib.contextmanager
+def scratch_file(text, suffix):
+    """A temporary file holding `text`, removed afterwards; yields its path."""
+    with tempfile.NamedTemporaryFile("w", suffix=suffix, delete=False) as f:
+        f.write(text)
+    try:
+        yield f.name
+    finally:
+        os.unlink(f.name)
 
 
 def sampled(f, start, end, count):
@@ -158,13 +170,9 @@ class Readers(unittest.TestCase):
             self.assertTrue(math.isnan(series[1][0]))
 
     def test_bad_row_names_file_and_line(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".dat", delete=False) as f:
-            f.write("# x y\n1 2\n3 oops\n")
-        try:
+        with scratch_file("# x y\n1 2\n3 oops\n", ".dat") as path:
             with self.assertRaisesRegex(ValueError, r"\.dat:3: expected numbers"):
-                readers.read_columns(f.name)
-        finally:
-            os.unlink(f.name)
+                readers.read_columns(path)
 
     def test_solver_log_summary(self):
         log = ("Starting from time 0 (step 0): 450 fluid, 142 wall, 296 dummy particles\n"
@@ -175,12 +183,8 @@ class Readers(unittest.TestCase):
                "    total                 10.0000   100.0%           5.0000\n"
                "Fluid particle-steps: 2e+06, 160000 per second, 6.25 us per particle-step\n"
                "Particles removed (left the domain): 3; pressure solves not converged: 1\n")
-        with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
-            f.write(log)
-        try:
-            summary = readers.read_solver_log(f.name)
-        finally:
-            os.unlink(f.name)
+        with scratch_file(log, ".log") as path:
+            summary = readers.read_solver_log(path)
         self.assertEqual(summary["steps"], 100)
         self.assertEqual(summary["wallTime"], 12.5)
         self.assertEqual(summary["stages"], {"neighbours": 2.0, "solve": 8.0})
@@ -189,13 +193,9 @@ class Readers(unittest.TestCase):
         self.assertEqual(summary["fluidParticles"], 450)
 
     def test_unfinished_solver_log_is_named(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
-            f.write("Time = 0.001 deltaT = 0.001\n")
-        try:
+        with scratch_file("Time = 0.001 deltaT = 0.001\n", ".log") as path:
             with self.assertRaisesRegex(ValueError, r"\.log: no run summary"):
-                readers.read_solver_log(f.name)
-        finally:
-            os.unlink(f.name)
+                readers.read_solver_log(path)
 
     def test_martin_moyce_front_starts_at_the_column_width(self):
         t, z = readers.martin_moyce_front()

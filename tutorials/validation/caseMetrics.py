@@ -70,6 +70,11 @@ def case_l0(folder):
     return float(match.group(1))
 
 
+def dry_as_zero(series):
+    """A wall sensor with no fluid beside it (NaN) reads no pressure."""
+    return [0.0 if math.isnan(p) else p for p in series]
+
+
 def damBreak_series(folder):
     """(t*, [P* at P1..P4]) of a dam-break run."""
     t, pressures = readers.sampler_series(folder, "pressure", "p")
@@ -85,7 +90,7 @@ def damBreak(folder):
         found = metrics.peak(t, series, *PEAK_SPAN)
         result["peaks"][sensor] = found[1] if found else math.nan
         result["peakRatio"][sensor] = result["peaks"][sensor] / reference.LOBOVSKY_PEAKS[sensor][0]
-    p1 = [0.0 if math.isnan(p) else p for p in pressures[0]]   # a dry sensor reads no pressure
+    p1 = dry_as_zero(pressures[0])
     rise = metrics.first_rise(t, p1, reference.LOBOVSKY_RISE_THRESHOLD)
     result["rise"] = rise if rise is not None else math.nan
     result["riseError"] = result["rise"] - reference.LOBOVSKY_FIRST_RISE
