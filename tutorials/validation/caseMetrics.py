@@ -5,14 +5,16 @@ tutorial tests assert on them, so all three measure the same thing.
 Description
     damBreak(folder)      first-impact peaks P* at P1-P4 against Lobovsky et al.'s medians,
                           first rise at P1 against the measured run, RMS error of P*(t*)
-                          at P1 over t* in [2, 7], pressure noise at P1 (P* minus its
+                          at P1 over t* in [2, 7] (also after the low-pass below, of both
+                          series), pressure noise at P1 (P* minus its
                           moving average over NOISE_WINDOW, RMS over NOISE_SPAN) beside
                           the same figure of the measured run.
     martinMoyce(folder)   surge front Z(T) against Martin & Moyce (1952), RMS error, and
                           how far the front ever falls back.
     hydrostatic(folder)   bed pressure against rho g (H - l0/2) (the first fluid layer's
-                          depth) averaged over the second half of the run, the probes'
-                          pressure against rho g (H - y), and the RMS probe speed.
+                          depth) averaged over the second half of the run and the RMS of
+                          its single samples' error there, the probes' pressure against
+                          rho g (H - y), and the RMS probe speed.
     sloshing(folder)      period of the first-mode elevation (half the difference of the
                           gauges beside the two walls, smoothed), the largest pressure at
                           each wall sensor and when it happens.
@@ -96,6 +98,10 @@ def damBreak(folder):
     result["riseError"] = result["rise"] - reference.LOBOVSKY_FIRST_RISE
     t_ref, p_ref = readers.lobovsky_pressure(1)
     result["rmsP1"] = metrics.rms_error(t, p1, t_ref, p_ref, *RMS_SPAN)
+    # The same after the noise figure's low-pass of both: how far the mean load is off.
+    result["rmsP1Smoothed"] = metrics.rms_error(
+        t, metrics.moving_average(t, p1, NOISE_WINDOW),
+        t_ref, metrics.moving_average(t_ref, p_ref, NOISE_WINDOW), *RMS_SPAN)
     result["noiseP1"] = metrics.noise_rms(t, p1, NOISE_WINDOW, *NOISE_SPAN)
     result["measuredNoiseP1"] = damBreak_measured_noise()
     return result
@@ -130,7 +136,9 @@ def hydrostatic(folder):
     t_u, velocities = readers.sampler_series(folder, "pressure", "U")
     speeds = [math.sqrt(ux * ux + uy * uy + uz * uz)
               for series in velocities for tk, (ux, uy, uz) in zip(t_u, series) if tk >= end / 2]
+    late = [(p - expected_bed) / scale for tk, p in zip(t_bed, bed) if tk >= end / 2]
     return {"bedError": (bed_mean - expected_bed) / scale,
+            "bedRms": math.sqrt(sum(e * e for e in late) / len(late)),
             "bedHistory": (t_bed, [p / scale for p in bed]),
             "probeErrors": probe_errors,
             "speedRms": math.sqrt(sum(s * s for s in speeds) / len(speeds)),
