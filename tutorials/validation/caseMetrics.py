@@ -27,7 +27,6 @@ Usage
 
 import math
 import os
-import re
 
 import metrics
 import readers
@@ -64,12 +63,7 @@ def stability(folder):
 
 def case_l0(folder):
     """The particle spacing the run was generated with (constant/lattice)."""
-    path = os.path.join(folder, "constant", "lattice")
-    with open(path) as stream:
-        match = re.search(r"^\s*l0\s+([^;\s]+)\s*;", stream.read(), re.MULTILINE)
-    if not match:
-        raise ValueError("%s: no 'l0 <value>;' entry" % path)
-    return float(match.group(1))
+    return readers.read_l0(os.path.join(folder, "constant", "lattice"))
 
 
 def dry_as_zero(series):

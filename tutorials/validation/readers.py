@@ -3,6 +3,7 @@ written by mpsSolve/mpsProbes (postProcessing/<name>/<startTime>/<field>), and t
 reference data in ../shared/data (two columns, '#' comment lines)."""
 
 import os
+import re
 
 
 def read_columns(path):
@@ -91,6 +92,15 @@ def sampler_series(case, name, field):
         else:
             series = [[old[k] for k in keep] + new for old, new in zip(series, values)]
     return times, series
+
+
+def read_l0(path):
+    """The `l0 <value>;` entry of a generateDict or constant/lattice."""
+    with open(path) as stream:
+        match = re.search(r"^\s*l0\s+([^;\s]+)\s*;", stream.read(), re.MULTILINE)
+    if not match:
+        raise ValueError("%s: no 'l0 <value>;' entry" % path)
+    return float(match.group(1))
 
 
 def shared_data_dir():

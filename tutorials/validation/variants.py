@@ -17,6 +17,7 @@ import os
 import re
 
 import caseRunner
+import readers
 
 
 def without_model(model):
@@ -80,12 +81,7 @@ def tutorial_dir(name):
 
 def tutorial_l0(name):
     """The spacing the tutorial itself is generated with (its system/generateDict)."""
-    path = os.path.join(tutorial_dir(name), "system", "generateDict")
-    with open(path) as stream:
-        match = re.search(r"^\s*l0\s+([^;\s]+)\s*;", stream.read(), re.MULTILINE)
-    if not match:
-        raise ValueError("%s: no 'l0 <value>;' entry" % path)
-    return float(match.group(1))
+    return readers.read_l0(os.path.join(tutorial_dir(name), "system", "generateDict"))
 
 
 def run(tutorial_name, l0=None, variant="default", end_time=None, reuse=True, extra_changes=None,
