@@ -5,8 +5,9 @@ Description
     A run is a copy of the tutorial's system/ and constant/ inputs in its own folder, with
     entries replaced in place (`key value;` lines, first occurrence, so comments and
     layout stay), then mpsGenerate and mpsSolve (and any further tools) writing
-    log.<tool>. A finished run leaves `run.json` with the changes it was made with; asking
-    again for the same run with the same changes reuses it instead of solving again.
+    log.<tool>, their CPU times going to cpuTime.json. A finished run leaves `run.json`
+    with the changes it was made with; asking again for the same run with the same
+    changes reuses it instead of solving again.
 
 Usage
     import caseRunner
@@ -18,10 +19,12 @@ Usage
 import json
 import os
 import re
+import resource
 import shutil
 import subprocess
 import tempfile
 
+CPU_TIMES = "cpuTime.json"
 PROJECT_DIR = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
@@ -73,12 +76,33 @@ def prepare_case(tutorial, folder, changes):
                     set_entry(path, key, value)
 
 
+def cpu_seconds(folder, tool):
+    """The CPU time (user + system) the tool took on this run, or None if not recorded."""
+    path = os.path.join(folder, CPU_TIMES)
+    if not os.path.isfile(path):
+        return None
+    with open(path) as stream:
+        return json.load(stream).get(tool)
+
+
 def run_tool(folder, tool, *arguments):
-    """Runs one tool on the case, writing log.<tool>; a failure raises with the log's end."""
+    """Runs one tool on the case, writing log.<tool> and adding its CPU time to cpuTime.json
+    (unlike the wall time, it hardly depends on what else the machine runs); a failure
+    raises with the log's end."""
     log_path = os.path.join(folder, "log." + tool)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     with open(log_path, "w") as log:
         status = subprocess.call([tool, "-case", folder] + list(arguments), stdout=log,
                                  stderr=subprocess.STDOUT, env=tool_environment())
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    times_path = os.path.join(folder, CPU_TIMES)
+    times = {}
+    if os.path.isfile(times_path):
+        with open(times_path) as stream:
+            times = json.load(stream)
+    times[tool] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    with open(times_path, "w") as stream:
+        json.dump(times, stream, indent=1)
     if status != 0:
         with open(log_path) as log:
             tail = "".join(log.readlines()[-15:])
