@@ -34,8 +34,11 @@ def scratch_dir():
 
 
 def tool_environment():
-    """The environment with the suite's tools on PATH: $MPS_BINARY_DIR, else build/bin."""
+    """The environment with the suite's tools on PATH: $MPS_BINARY_DIR, else build/bin; one
+    OpenMP thread unless OMP_NUM_THREADS says otherwise, so that costs compare like with
+    like on a shared machine."""
     env = dict(os.environ)
+    env.setdefault("OMP_NUM_THREADS", "1")
     binaries = env.get("MPS_BINARY_DIR", os.path.join(PROJECT_DIR, "build", "bin"))
     env["PATH"] = binaries + os.pathsep + env.get("PATH", "")
     return env
