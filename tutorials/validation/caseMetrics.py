@@ -17,7 +17,8 @@ Description
                           rho g (H - y), and the RMS probe speed.
     sloshing(folder)      period of the first-mode elevation (half the difference of the
                           gauges beside the two walls, smoothed), the largest pressure at
-                          each wall sensor and when it happens.
+                          each wall sensor and when it happens, and the largest after a
+                          moving average over SLOSHING_PRESSURE_WINDOW.
     Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
 
 Usage
@@ -49,6 +50,9 @@ MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
 HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
 HYDROSTATIC_RHO = 1000.0
 SLOSHING_SMOOTHING = 0.1  # s, against the wave gauges' one-particle jitter; the period is 1.3 s
+# s, the wall pressure's low-pass (as the dam break's, 17 ms there): longer than single-step
+# spikes, shorter than a wave's impact on the wall
+SLOSHING_PRESSURE_WINDOW = 0.02
 
 
 def stability(folder):
@@ -157,13 +161,15 @@ def sloshing(folder, skip=0.0):
     period = metrics.mean_period([k[0] for k in kept], elevation,
                                  band=0.5 * metrics.standard_deviation(elevation))
     t_p, pressures = readers.sampler_series(folder, "pressure", "p")
-    maxima = []
+    maxima, smoothed_maxima = [], []
     for series in pressures:
         found = metrics.peak(t_p, series, -math.inf, math.inf)
         maxima.append(found if found else (math.nan, math.nan))
+        smooth = metrics.moving_average(t_p, dry_as_zero(series), SLOSHING_PRESSURE_WINDOW)
+        smoothed_maxima.append(metrics.peak(t_p, smooth, -math.inf, math.inf))
     return {"period": period if period is not None else math.nan,
             "mode": (t, mode), "elevation": readers.sampler_series(folder, "gauges", "height"),
-            "pressure": (t_p, pressures), "maxima": maxima}
+            "pressure": (t_p, pressures), "maxima": maxima, "smoothedMaxima": smoothed_maxima}
 
 
 def damBreak_measured_noise():

@@ -10,6 +10,7 @@ Usage
 
 import argparse
 import datetime
+import math
 import os
 import platform
 import shlex
@@ -105,6 +106,16 @@ def pyplot():
         sys.exit("matplotlib is missing: run the plots with Debian's /usr/bin/python3 after "
                  "'sudo etc/installDependencies --plots'")
     return plt
+
+
+def clip_axis(axis, series, low, high, name):
+    """Limits the y axis to [low, high] and says so in the corner when the series' largest
+    value is off the scale: single-step spikes must not hide the rest of a history."""
+    highest = max((v for v in series if not math.isnan(v)), default=math.nan)
+    if highest > high:
+        axis.text(0.99, 0.92, "largest %s = %.3g (off the scale)" % (name, highest),
+                  transform=axis.transAxes, ha="right", va="top", fontsize=8)
+    axis.set_ylim(low, high)
 
 
 def save_figure(figure, path):
