@@ -42,6 +42,15 @@ class Changes(unittest.TestCase):
         with self.assertRaisesRegex(KeyError, r"dict: no entry 'l0' to change"):
             caseRunner.set_entry(self.path, "l0", "0.02")
 
+    def test_an_edited_input_changes_the_digest(self):
+        os.makedirs(os.path.join(self.folder.name, "system"))
+        self.path = os.path.join(self.folder.name, "system", "controlDict")
+        self.write("endTime 1;\n")
+        before = caseRunner.inputs_digest(self.folder.name)
+        self.assertEqual(caseRunner.inputs_digest(self.folder.name), before)
+        self.write("endTime 2;\n")
+        self.assertNotEqual(caseRunner.inputs_digest(self.folder.name), before)
+
     def test_model_is_taken_off_the_list(self):
         self.assertEqual(variants.without_model("shifting")(MODELS),
                          MODELS.replace("(gravity collision shifting)", "(gravity collision)"))

@@ -6,8 +6,9 @@ Description
     entries replaced in place (`key value;` lines, first occurrence, so comments and
     layout stay), then mpsGenerate and mpsSolve (and any further tools) writing
     log.<tool>, their CPU times going to cpuTime.json. A finished run leaves `run.json`
-    with the changes it was made with; asking again for the same run with the same
-    changes reuses it instead of solving again.
+    with what it was made from (the tutorial's inputs, the changes, the tools' binaries);
+    asking again for the same run reuses it instead of solving again, so an edited
+    tutorial or a rebuilt solver is solved again.
 
 Usage
     import caseRunner
@@ -16,6 +17,7 @@ Usage
     log = readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))
 """
 
+import hashlib
 import json
 import os
 import re
@@ -121,12 +123,40 @@ def _fingerprint(changes):
     return {name: describe(change) for name, change in changes.items()}
 
 
+def inputs_digest(tutorial):
+    """SHA-1 of the tutorial's system/ and constant/ files (constant/lattice aside): an
+    edited tutorial is solved again instead of reused."""
+    digest = hashlib.sha1()
+    for part in ("system", "constant"):
+        for root, folders, files in os.walk(os.path.join(tutorial, part)):
+            folders.sort()
+            for name in sorted(set(files) - {"lattice"}):
+                path = os.path.join(root, name)
+                digest.update(os.path.relpath(path, tutorial).encode())
+                with open(path, "rb") as stream:
+                    digest.update(stream.read())
+    return digest.hexdigest()
+
+
+def tool_stamps(tools):
+    """Path, size and modification time of each tool: a rebuilt solver is run again."""
+    search_path = tool_environment()["PATH"]
+    stamps = {}
+    for tool in tools:
+        found = shutil.which(tool, path=search_path)
+        if found is None:
+            raise FileNotFoundError("%s is not on PATH (%s): build the suite first" % (tool, search_path))
+        info = os.stat(found)
+        stamps[tool] = [found, info.st_size, info.st_mtime]
+    return stamps
+
+
 def run_case(tutorial, folder, changes, tools=("mpsGenerate", "mpsSolve"), reuse=True):
-    """Prepares and runs the case in `folder` unless a finished run with the same changes is
-    there already (and `reuse`); returns the folder."""
+    """Prepares and runs the case in `folder` unless a finished run of the same tutorial
+    inputs, changes and tool binaries is there already (and `reuse`); returns the folder."""
     record = os.path.join(folder, "run.json")
-    wanted = {"tutorial": os.path.abspath(tutorial), "changes": _fingerprint(changes),
-              "tools": list(tools)}
+    wanted = {"tutorial": os.path.abspath(tutorial), "inputs": inputs_digest(tutorial),
+              "changes": _fingerprint(changes), "tools": tool_stamps(tools)}
     if reuse and os.path.isfile(record):
         with open(record) as stream:
             if json.load(stream) == wanted:
