@@ -1,5 +1,6 @@
 """Metrics of tutorials/validation on synthetic series whose answers are known."""
 
+import contextlib
 import math
 import os
 import tempfile
@@ -8,6 +9,17 @@ import unittest
 import metrics
 import readers
 import reference
+
+
+@contextlib.contextmanager
+def scratch_file(text, suffix):
+    """A temporary file holding `text`, removed afterwards; yields its path."""
+    with tempfile.NamedTemporaryFile("w", suffix=suffix, delete=False) as f:
+        f.write(text)
+    try:
+        yield f.name
+    finally:
+        os.unlink(f.name)
 
 
 def sampled(f, start, end, count):
@@ -91,12 +103,54 @@ class Period(unittest.TestCase):
         t, y = sampled(lambda x: 5 + math.sin(2 * math.pi * x / 1.3 + 0.4), 0, 13, 13001)
         self.assertAlmostEqual(metrics.mean_period(t, y), 1.3, places=4)
 
+    def test_band_ignores_noise_around_the_mean(self):
+        # A 1.3 s oscillation with a fast ripple that crosses the mean many times per period.
+        t, y = sampled(lambda x: math.sin(2 * math.pi * x / 1.3) + 0.2 * math.sin(2 * math.pi * 40 * x),
+                       0, 13, 26001)
+        self.assertLess(metrics.mean_period(t, y), 0.5)
+        self.assertAlmostEqual(metrics.mean_period(t, y, band=0.5), 1.3, delta=0.01)
+
+    def test_standard_deviation_of_a_sine(self):
+        t, y = sampled(lambda x: 3 + 2 * math.sin(2 * math.pi * x), 0, 1, 100001)
+        self.assertAlmostEqual(metrics.standard_deviation(y), 2 / math.sqrt(2), places=4)
+
     def test_first_mode_deep_and_shallow_limits(self):
         # Deep water: T = 2 pi / sqrt(g k); shallow water: T = 2 L / sqrt(g h).
         self.assertAlmostEqual(metrics.sloshing_first_mode_period(1.0, 50.0),
                                2 * math.pi / math.sqrt(9.81 * math.pi), places=9)
         self.assertAlmostEqual(metrics.sloshing_first_mode_period(100.0, 0.01) /
                                (2 * 100.0 / math.sqrt(9.81 * 0.01)), 1.0, places=5)
+
+
+class TimeAverage(unittest.TestCase):
+    def test_linear_series_averages_to_its_midpoint_value(self):
+        t = [0.0, 0.1, 0.15, 0.6, 1.0]
+        y = [2 * tk + 1 for tk in t]
+        self.assertAlmostEqual(metrics.time_average(t, y, 0.2, 0.8), 2.0, places=12)
+
+    def test_uneven_steps_are_weighted_by_length(self):
+        # 1 for nine tenths of the time, 0 for the last tenth: 0.9, whatever the sample count.
+        t = [0.0, 0.3, 0.6, 0.9, 0.9000001, 0.95, 1.0]
+        y = [1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0]
+        self.assertAlmostEqual(metrics.time_average(t, y, 0, 1), 0.9, places=6)
+
+    def test_window_outside_the_series_is_an_error(self):
+        with self.assertRaises(ValueError):
+            metrics.time_average([0, 1], [0, 0], 2, 3)
+
+
+class Retreat(unittest.TestCase):
+    def test_advancing_front_never_retreats(self):
+        self.assertEqual(metrics.largest_retreat([0.1, 0.1, 0.2, 0.5, 0.5, 0.9]), 0.0)
+
+    def test_worst_fall_below_the_running_maximum(self):
+        self.assertAlmostEqual(metrics.largest_retreat([0, 3, 2.5, 4, 1.5, 5, 4.9]), 2.5)
+
+
+class ParetoFront(unittest.TestCase):
+    def test_dominated_points_are_left_out(self):
+        points = [(10, 1.0), (1, 5.0), (5, 2.0), (6, 3.0), (5, 2.5), (20, 1.0)]
+        self.assertEqual(metrics.pareto_front(points), [1, 2, 0])
 
 
 class Readers(unittest.TestCase):
@@ -116,13 +170,38 @@ class Readers(unittest.TestCase):
             self.assertTrue(math.isnan(series[1][0]))
 
     def test_bad_row_names_file_and_line(self):
-        with tempfile.NamedTemporaryFile("w", suffix=".dat", delete=False) as f:
-            f.write("# x y\n1 2\n3 oops\n")
-        try:
+        with scratch_file("# x y\n1 2\n3 oops\n", ".dat") as path:
             with self.assertRaisesRegex(ValueError, r"\.dat:3: expected numbers"):
-                readers.read_columns(f.name)
-        finally:
-            os.unlink(f.name)
+                readers.read_columns(path)
+
+    def test_solver_log_summary(self):
+        log = ("Starting from time 0 (step 0): 450 fluid, 142 wall, 296 dummy particles\n"
+               "Time = 0.001 deltaT = 0.001\n\nExecutionTime = 12.5 s  (100 steps)\nStage times:\n"
+               "    stage                 seconds    share us/particle-step\n"
+               "    neighbours             2.0000    20.0%           1.0000\n"
+               "    solve                  8.0000    80.0%           4.0000\n"
+               "    total                 10.0000   100.0%           5.0000\n"
+               "Fluid particle-steps: 2e+06, 160000 per second, 6.25 us per particle-step\n"
+               "Particles removed (left the domain): 3; pressure solves not converged: 1\n")
+        with scratch_file(log, ".log") as path:
+            summary = readers.read_solver_log(path)
+        self.assertEqual(summary["steps"], 100)
+        self.assertEqual(summary["wallTime"], 12.5)
+        self.assertEqual(summary["stages"], {"neighbours": 2.0, "solve": 8.0})
+        self.assertEqual(summary["usPerParticleStep"], 6.25)
+        self.assertEqual((summary["removed"], summary["failedSolves"]), (3, 1))
+        self.assertEqual(summary["fluidParticles"], 450)
+
+    def test_unfinished_solver_log_is_named(self):
+        with scratch_file("Time = 0.001 deltaT = 0.001\n", ".log") as path:
+            with self.assertRaisesRegex(ValueError, r"\.log: no run summary"):
+                readers.read_solver_log(path)
+
+    def test_martin_moyce_front_starts_at_the_column_width(self):
+        t, z = readers.martin_moyce_front()
+        self.assertGreater(z[0], 1.0)
+        self.assertLess(z[0], 1.3)
+        self.assertEqual(metrics.largest_retreat(z), 0.0)
 
     def test_lobovsky_sensor_one_rises_where_the_data_readme_says(self):
         t, p = readers.lobovsky_pressure(1)

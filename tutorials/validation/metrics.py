@@ -84,21 +84,67 @@ def noise_rms(t, y, window, start=-math.inf, end=math.inf):
     return math.sqrt(sum(squares) / len(squares))
 
 
-def mean_period(t, y):
+def mean_period(t, y, band=0.0):
     """Mean period from the upward crossings of the series' mean, interpolated in time;
-    None when there are fewer than two crossings."""
+    None when there are fewer than two crossings. With `band` > 0 a crossing counts only
+    after the series has been more than `band` below the mean since the last one, so noise
+    around the mean does not add crossings (a Schmitt trigger)."""
     mean = sum(y) / len(y)
     crossings = []
+    armed = band <= 0
     for k in range(1, len(y)):
         a, b = y[k - 1] - mean, y[k] - mean
-        if a < 0 <= b:
+        if a < -band:
+            armed = True
+        if armed and a < 0 <= b:
             crossings.append(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a))
+            armed = band <= 0
     if len(crossings) < 2:
         return None
     return (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+
+
+def standard_deviation(y):
+    mean = sum(y) / len(y)
+    return math.sqrt(sum((v - mean) ** 2 for v in y) / len(y))
 
 
 def sloshing_first_mode_period(length, depth, g=9.81):
     """Linear first-mode period of a rectangular tank: 2 pi / sqrt(g k tanh(k h)), k = pi / L."""
     k = math.pi / length
     return 2 * math.pi / math.sqrt(g * k * math.tanh(k * depth))
+
+
+def time_average(t, y, start, end):
+    """Mean of the piecewise-linear series over [start, end] (clipped to the series), by the
+    trapezoidal rule, so uneven time steps are weighted by their length."""
+    lo, hi = max(start, t[0]), min(end, t[-1])
+    if hi <= lo:
+        raise ValueError("the series does not cover [%g, %g]" % (start, end))
+    points = [(lo, interpolate(t, y, lo))]
+    points += [(tk, yk) for tk, yk in zip(t, y) if lo < tk < hi]
+    points.append((hi, interpolate(t, y, hi)))
+    area = sum((b[0] - a[0]) * (a[1] + b[1]) / 2 for a, b in zip(points, points[1:]))
+    return area / (hi - lo)
+
+
+def largest_retreat(y):
+    """How far the series falls below its running maximum at worst: 0 for a series that
+    never goes back (a surge front that only advances)."""
+    highest, retreat = -math.inf, 0.0
+    for value in y:
+        highest = max(highest, value)
+        retreat = max(retreat, highest - value)
+    return retreat
+
+
+def pareto_front(points):
+    """Indices of the (cost, error) points that no other point beats in both: cheaper or as
+    cheap and at least as accurate, one of them strictly. Sorted by cost."""
+    front = []
+    for i, (cost, error) in enumerate(points):
+        dominated = any(c <= cost and e <= error and (c < cost or e < error)
+                        for j, (c, e) in enumerate(points) if j != i)
+        if not dominated:
+            front.append(i)
+    return sorted(front, key=lambda i: points[i][0])

@@ -1,0 +1,178 @@
+"""The accuracy metrics of each tutorial, computed from a finished run's postProcessing
+output: the validation scripts print and plot them, the study tabulates them, and the
+tutorial tests assert on them, so all three measure the same thing.
+
+Description
+    damBreak(folder)      first-impact peaks P* at P1-P4 against Lobovsky et al.'s medians,
+                          first rise at P1 against the measured run, RMS error of P*(t*)
+                          at P1 over t* in [2, 7] (also after the low-pass below, of both
+                          series), pressure noise at P1 (P* minus its
+                          moving average over NOISE_WINDOW, RMS over NOISE_SPAN) beside
+                          the same figure of the measured run.
+    martinMoyce(folder)   surge front Z(T) against Martin & Moyce (1952), RMS error, and
+                          how far the front ever falls back.
+    hydrostatic(folder)   bed pressure against rho g (H - l0/2) (the first fluid layer's
+                          depth) averaged over the second half of the run and the RMS of
+                          its single samples' error there, the probes' pressure against
+                          rho g (H - y), and the RMS probe speed.
+    sloshing(folder)      period of the first-mode elevation (half the difference of the
+                          gauges beside the two walls, smoothed), the largest pressure at
+                          each wall sensor and when it happens, and the largest after a
+                          moving average over SLOSHING_PRESSURE_WINDOW.
+    Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
+
+Usage
+    m = caseMetrics.damBreak("/tmp/mps-runs/damBreak-l00.01-default")
+    print(m["peaks"][1], m["riseError"], m["rmsP1"])
+"""
+
+import math
+import os
+
+import metrics
+import readers
+import reference
+
+G = 9.81
+
+# Low-pass of the pressure-noise figure: a moving average over 0.1 in t* (17 ms at H = 0.3 m),
+# longer than a single-step spike, shorter than the run-up after the impact; the RMS of
+# P* minus it is taken over t* in [3, 5], after the first impact, before the returning wave.
+NOISE_WINDOW = 0.1
+NOISE_SPAN = (3.0, 5.0)
+# First-impact peaks are searched over t* in [2, 4]; the RMS error of P1 over [2, 7].
+PEAK_SPAN = (2.0, 4.0)
+RMS_SPAN = (2.0, 7.0)
+
+LOST_LIMIT = 0.05          # a run that loses more of its fluid particles is unstable
+
+MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
+HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
+HYDROSTATIC_RHO = 1000.0
+SLOSHING_SMOOTHING = 0.1  # s, against the wave gauges' one-particle jitter; the period is 1.3 s
+# s, the wall pressure's low-pass (as the dam break's, 17 ms there): longer than single-step
+# spikes, shorter than a wave's impact on the wall
+SLOSHING_PRESSURE_WINDOW = 0.02
+
+
+def stability(folder):
+    """'ok', or 'unstable: lost N of M fluid particles' when the run lost more than
+    LOST_LIMIT of them (its metrics then describe what is left, not the case)."""
+    log = readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))
+    removed, fluid = log.get("removed", 0), log["fluidParticles"]
+    if removed <= LOST_LIMIT * fluid:
+        return "ok"
+    return "unstable: lost %d of %d fluid particles" % (removed, fluid)
+
+
+def case_l0(folder):
+    """The particle spacing the run was generated with (constant/lattice)."""
+    return readers.read_l0(os.path.join(folder, "constant", "lattice"))
+
+
+def dry_as_zero(series):
+    """A wall sensor with no fluid beside it (NaN) reads no pressure."""
+    return [0.0 if math.isnan(p) else p for p in series]
+
+
+def damBreak_series(folder):
+    """(t*, [P* at P1..P4]) of a dam-break run."""
+    t, pressures = readers.sampler_series(folder, "pressure", "p")
+    scale = reference.LOBOVSKY_RHO * G * reference.LOBOVSKY_H
+    time_scale = math.sqrt(G / reference.LOBOVSKY_H)
+    return [tk * time_scale for tk in t], [[p / scale for p in series] for series in pressures]
+
+
+def damBreak(folder):
+    t, pressures = damBreak_series(folder)
+    result = {"peaks": {}, "peakRatio": {}}
+    for sensor, series in enumerate(pressures, 1):
+        found = metrics.peak(t, series, *PEAK_SPAN)
+        result["peaks"][sensor] = found[1] if found else math.nan
+        result["peakRatio"][sensor] = result["peaks"][sensor] / reference.LOBOVSKY_PEAKS[sensor][0]
+    p1 = dry_as_zero(pressures[0])
+    rise = metrics.first_rise(t, p1, reference.LOBOVSKY_RISE_THRESHOLD)
+    result["rise"] = rise if rise is not None else math.nan
+    result["riseError"] = result["rise"] - reference.LOBOVSKY_FIRST_RISE
+    t_ref, p_ref = readers.lobovsky_pressure(1)
+    result["rmsP1"] = metrics.rms_error(t, p1, t_ref, p_ref, *RMS_SPAN)
+    # The same after the noise figure's low-pass of both: how far the mean load is off.
+    result["rmsP1Smoothed"] = metrics.rms_error(
+        t, metrics.moving_average(t, p1, NOISE_WINDOW),
+        t_ref, metrics.moving_average(t_ref, p_ref, NOISE_WINDOW), *RMS_SPAN)
+    result["noiseP1"] = metrics.noise_rms(t, p1, NOISE_WINDOW, *NOISE_SPAN)
+    result["measuredNoiseP1"] = damBreak_measured_noise()
+    return result
+
+
+def martinMoyce_series(folder):
+    """(T, Z) of a column-collapse run: T = t sqrt(2g/a), Z = z/a."""
+    t, (front, _height) = readers.sampler_series(folder, "front", "surgeFront")
+    a = MARTIN_MOYCE_WIDTH
+    return [tk * math.sqrt(2 * G / a) for tk in t], [z / a for z in front]
+
+
+def martinMoyce(folder):
+    T, Z = martinMoyce_series(folder)
+    T_ref, Z_ref = readers.martin_moyce_front()
+    return {"frontRms": metrics.rms_error(T, Z, T_ref, Z_ref),
+            "retreat": metrics.largest_retreat(Z),
+            "finalT": T[-1], "finalZ": Z[-1]}
+
+
+def hydrostatic(folder):
+    l0 = case_l0(folder)
+    t_bed, (bed,) = readers.sampler_series(folder, "bed", "p")
+    end = t_bed[-1]
+    scale = HYDROSTATIC_RHO * G * HYDROSTATIC_DEPTH
+    expected_bed = HYDROSTATIC_RHO * G * (HYDROSTATIC_DEPTH - l0 / 2)
+    bed_mean = metrics.time_average(t_bed, bed, end / 2, end)
+    t, pressures = readers.sampler_series(folder, "pressure", "p")
+    heights = [y for _x, y, _z in readers.probe_locations(folder, "pressure", "p")]
+    probe_errors = [(metrics.time_average(t, p, end / 2, end) - HYDROSTATIC_RHO * G * (HYDROSTATIC_DEPTH - y))
+                    / scale for p, y in zip(pressures, heights)]
+    t_u, velocities = readers.sampler_series(folder, "pressure", "U")
+    speeds = [math.sqrt(ux * ux + uy * uy + uz * uz)
+              for series in velocities for tk, (ux, uy, uz) in zip(t_u, series) if tk >= end / 2]
+    late = [(p - expected_bed) / scale for tk, p in zip(t_bed, bed) if tk >= end / 2]
+    return {"bedError": (bed_mean - expected_bed) / scale,
+            "bedRms": math.sqrt(sum(e * e for e in late) / len(late)),
+            "bedHistory": (t_bed, [p / scale for p in bed]),
+            "probeErrors": probe_errors,
+            "speedRms": math.sqrt(sum(s * s for s in speeds) / len(speeds)),
+            "speedScale": math.sqrt(G * HYDROSTATIC_DEPTH)}
+
+
+def sloshing_mode(folder):
+    """(t, first-mode elevation): half the difference of the gauges beside the left and
+    right walls (the first mode is antisymmetric, the second symmetric), moving average over
+    SLOSHING_SMOOTHING against the gauges' one-particle jitter."""
+    t, heights = readers.sampler_series(folder, "gauges", "height")
+    difference = [(left - right) / 2 for left, right in zip(heights[0], heights[-1])]
+    return t, metrics.moving_average(t, difference, SLOSHING_SMOOTHING)
+
+
+def sloshing(folder, skip=0.0):
+    """`skip`: the start-up time left out of the period (the forced response settles)."""
+    t, mode = sloshing_mode(folder)
+    kept = [(tk, h) for tk, h in zip(t, mode) if tk >= skip]
+    elevation = [k[1] for k in kept]
+    # Crossings count only after the mode has been half a standard deviation below its mean.
+    period = metrics.mean_period([k[0] for k in kept], elevation,
+                                 band=0.5 * metrics.standard_deviation(elevation))
+    t_p, pressures = readers.sampler_series(folder, "pressure", "p")
+    maxima, smoothed_maxima = [], []
+    for series in pressures:
+        found = metrics.peak(t_p, series, -math.inf, math.inf)
+        maxima.append(found if found else (math.nan, math.nan))
+        smooth = metrics.moving_average(t_p, dry_as_zero(series), SLOSHING_PRESSURE_WINDOW)
+        smoothed_maxima.append(metrics.peak(t_p, smooth, -math.inf, math.inf))
+    return {"period": period if period is not None else math.nan,
+            "mode": (t, mode), "elevation": readers.sampler_series(folder, "gauges", "height"),
+            "pressure": (t_p, pressures), "maxima": maxima, "smoothedMaxima": smoothed_maxima}
+
+
+def damBreak_measured_noise():
+    """The noise figure of the measured run at P1, the floor a simulation can be held to."""
+    t_ref, p_ref = readers.lobovsky_pressure(1)
+    return metrics.noise_rms(t_ref, p_ref, NOISE_WINDOW, *NOISE_SPAN)
