@@ -8,11 +8,13 @@
 #include "mps/FreeSurface.hpp"
 #include "mps/Operators.hpp"
 #include "mps/Prediction.hpp"
+#include "mps/Threads.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace mps {
@@ -81,7 +83,7 @@ template <class T> void eraseRemoved(std::vector<T>& values, const std::vector<b
 
 MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& functionObjects,
                      std::ostream& log)
-    : case_(std::move(simulationCase)), log_(log)
+    : case_(std::move(simulationCase)), log_(log), threads_(configureThreads())
 {
     control_ = ControlDict::read(case_);
     lattice_ = Lattice::read(case_);
@@ -202,6 +204,8 @@ void MpsSolver::logSetup()
       << ", source relaxation " << schemes_.sourceRelaxation << ", compressibility "
       << schemes_.compressibility
       << ", neighbourSearch " << schemes_.neighbourSearch << "\n";
+    s << "Threads: " << threads_
+      << (std::getenv("OMP_NUM_THREADS") ? " (OMP_NUM_THREADS)\n" : " (set OMP_NUM_THREADS for more)\n");
     s << "Runaway limits: maxSpeed " << runaway_.maxSpeed << " m/s, maxLostFraction "
       << runaway_.maxLostFraction << "\n";
     s << "Pressure solver: " << pressureSolver_->description() << ", tolerance "

@@ -93,6 +93,7 @@ private:
     scalar rho_ = 0;
     PressureSolverSettings pressureSettings_;
     RunawayLimits runaway_;
+    int threads_ = 1;
     std::unique_ptr<PressureSolver> pressureSolver_;
     std::unique_ptr<ModelTable> models_;
     std::unique_ptr<NeighbourSearch> search_;

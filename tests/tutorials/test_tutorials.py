@@ -23,9 +23,15 @@ class Tutorials(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.scratch, ignore_errors=True)
 
+    def test_hydrostatic_stays_at_rest(self):
+        # The tutorial's still-water settings (docs/solver.md, "Two sets of settings") keep
+        # the tank at rest: RMS probe speed over 0.5-1 s within 2 % of sqrt(g H).
+        folder = variants.run("hydrostatic", l0=0.01, end_time=1.0)
+        m = caseMetrics.hydrostatic(folder)
+        self.assertLess(m["speedRms"], 0.02 * m["speedScale"])
+
     def test_hydrostatic_pressure(self):
-        # 0.3 s: the still tank settles after about 0.1 s; from about 0.35 s the surface rows
-        # start to jitter (docs/solver.md, "Status"), which this test does not cover yet.
+        # 0.3 s: the still tank settles after about 0.1 s.
         folder = variants.run("hydrostatic", l0=0.01, end_time=0.3)
         m = caseMetrics.hydrostatic(folder)
         # Bed and probes within 5 % of rho g H of the hydrostatic pressure, averaged over
