@@ -320,16 +320,29 @@ void MpsSolver::checkFinite(const char* stage) const
 void MpsSolver::removeEscapedParticles()
 {
     const auto& x = particles_.position();
+    const auto& u = particles_.U();
     const auto& types = particles_.type();
     std::vector<bool> remove(x.size(), false);
     std::size_t count = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-        if (types[i] == fluid && !domain_.contains(x[i], kernel_.dimension)) {
+        if (types[i] != fluid) {
+            continue;
+        }
+        // A particle shot out faster than the flow can move is as lost as one outside the box.
+        const bool outside = !domain_.contains(x[i], kernel_.dimension);
+        if (outside || u[i].norm() > runaway_.maxSpeed) {
             remove[i] = true;
             if (count++ == 0) {
-                logWarning("time " + std::to_string(time_) + ", step " + std::to_string(step_ + 1) +
-                           ": particle " + std::to_string(i) + " at " + vectorText(x[i]) +
-                           " left the domain and is removed");
+                std::ostringstream s;
+                s << "time " << time_ << ", step " << step_ + 1 << ": particle " << i << " at "
+                  << vectorText(x[i]);
+                if (outside) {
+                    s << " left the domain";
+                } else {
+                    s << " moves at " << u[i].norm() << " m/s, above runaway { maxSpeed " << runaway_.maxSpeed
+                      << "; }";
+                }
+                logWarning(s.str() + " and is removed");
             }
         }
     }
@@ -337,7 +350,7 @@ void MpsSolver::removeEscapedParticles()
         return;
     }
     if (count > 1) {
-        logWarning(std::to_string(count) + " particles left the domain in this step");
+        logWarning(std::to_string(count) + " particles left the domain or ran away in this step");
     }
     removed_ += static_cast<label>(count);
     const NeighbourList& list = compactedList_ ? *compactedList_ : search_->neighbours();
@@ -501,31 +514,17 @@ void MpsSolver::advance(scalar dt)
 
 void MpsSolver::checkRunaway() const
 {
-    const auto& u = particles_.U();
-    const auto& types = particles_.type();
     std::size_t fluidCount = 0;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-        if (types[i] != fluid) {
-            continue;
-        }
-        ++fluidCount;
-        if (u[i].norm() > runaway_.maxSpeed) {
-            std::ostringstream s;
-            s << "fluid particle " << i << " at " << vectorText(particles_.position()[i]) << " moves at "
-              << u[i].norm() << " m/s at time " << time_ << ", step " << step_ + 1
-              << ", above runaway { maxSpeed " << runaway_.maxSpeed
-              << "; } (system/mpsSolution): the flow has blown up; the last state written is valid "
-                 "(try a smaller maxCo or maxDeltaT)";
-            throw Error(s.str());
-        }
+    for (const label t : particles_.type()) {
+        fluidCount += t == fluid;
     }
     const scalar lost = static_cast<scalar>(removed_) / static_cast<scalar>(fluidCount + removed_);
     if (lost > runaway_.maxLostFraction) {
         std::ostringstream s;
-        s << removed_ << " of " << fluidCount + removed_ << " fluid particles have left the domain by time "
-          << time_ << ", step " << step_ + 1 << ", more than runaway { maxLostFraction "
+        s << removed_ << " of " << fluidCount + removed_ << " fluid particles have left the domain or run "
+          << "away by time " << time_ << ", step " << step_ + 1 << ", more than runaway { maxLostFraction "
           << runaway_.maxLostFraction << "; } (system/mpsSolution): the flow has blown up; the last "
-          << "state written is valid";
+          << "state written is valid (try a smaller maxCo or maxDeltaT)";
         throw Error(s.str());
     }
 }

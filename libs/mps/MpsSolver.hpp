@@ -80,7 +80,7 @@ private:
     void updateMasks();
     void checkFinite(const char* stage) const;
     void removeEscapedParticles();
-    void checkRunaway() const;  // fatal on a runaway speed or too many particles lost
+    void checkRunaway() const;  // fatal when too many particles are lost
     void write();
     SolverState state() const;
 

@@ -1,10 +1,11 @@
 #pragma once
 // Description
-//     When a run has blown up although every value is still finite: a fluid particle
-//     faster than `maxSpeed`, or more than `maxLostFraction` of the fluid particles lost
-//     through the domain bounds since the run began. Either is fatal at the step where it
-//     happens, so a diverging run (too large a time step, say) stops with a report instead
-//     of writing time folders of particles flying off at thousands of m/s.
+//     When a run has blown up although every value is still finite. A fluid particle
+//     faster than `maxSpeed` is removed and counted like one that leaves the domain (a
+//     single particle shot out of a splash is not a failed run); more than
+//     `maxLostFraction` of the fluid particles lost since the run began is fatal at the
+//     step where it happens, so a diverging run (too large a time step, say) stops with a
+//     report instead of writing time folders of particles flying off at thousands of m/s.
 //     maxSpeed defaults to 10 sqrt(2 |g| h) + 10 max|U_0|, h the domain's extent along g and
 //     U_0 the start velocities: ten times the fastest a particle can fall or be launched;
 //     without a body force and at rest there is no default speed limit.

@@ -7,8 +7,8 @@
 // Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 five particles are
 // lost, the energy grows 2.5 % and the fastest particle reaches 2.7 sqrt(2 g H). At maxCo 5
 // the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
-// 200 particles lost); its runaway check now stops it at step 6 (84 m/s against the limit
-// 10 sqrt(2 g h) = 34 m/s).
+// 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
+// have left the domain or outrun 10 sqrt(2 g h) = 34 m/s.
 
 #include "StabilityBounds.hpp"
 
