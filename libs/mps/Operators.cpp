@@ -49,6 +49,28 @@ bool invertMoment(const Eigen::Matrix3d& moment, int dimension, Eigen::Matrix3d&
     return true;
 }
 
+// Calls visit(j, w / r_ij^2, r_j - r_i) for the neighbours j of i within re that `mask`
+// admits, and accumulates the corrective moment sum_j w/r^2 r_ij r_ij^T when asked to.
+template <class Visit>
+void visitGradientPairs(const NeighbourList& list, std::size_t i, scalar re, Mask mask,
+                        std::span<const Vector> positions, bool withMoment, Eigen::Matrix3d& moment,
+                        Visit&& visit)
+{
+    moment.setZero();
+    for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+        const auto j = list.indices[k];
+        const scalar r = list.distances[k];
+        if (r < re && mask[j]) {
+            const scalar weight = (re / r - 1) / (r * r);
+            const Vector rij = positions[j] - positions[i];
+            visit(j, weight, rij);
+            if (withMoment) {
+                moment += weight * rij * rij.transpose();
+            }
+        }
+    }
+}
+
 } // namespace
 
 void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
@@ -74,19 +96,11 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, Gradient
             }
         }
         Vector sum = Vector::Zero();
-        Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-            const auto j = list.indices[k];
-            const scalar r = list.distances[k];
-            if (r < re && neighbourMask[j]) {
-                const scalar w = re / r - 1;
-                const Vector rij = positions[j] - positions[i];
-                sum += ((phi[j] - reference) * w / (r * r)) * rij;
-                if (correctiveMatrix) {
-                    moment += (w / (r * r)) * rij * rij.transpose();
-                }
-            }
-        }
+        Eigen::Matrix3d moment;
+        visitGradientPairs(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix, moment,
+                           [&](std::uint32_t j, scalar weight, const Vector& rij) {
+                               sum += ((phi[j] - reference) * weight) * rij;
+                           });
         Eigen::Matrix3d inverse;
         result[i] = correctiveMatrix && invertMoment(moment, kernel.dimension, inverse) ? Vector(inverse * sum)
                                                                                         : Vector(factor * sum);
@@ -108,19 +122,11 @@ void divergence(const NeighbourList& list, const KernelConstants& kernel, bool c
         }
         // sum_j w/r^2 (u_j - u_i)(r_j - r_i)^T: its trace is the plain divergence sum.
         Eigen::Matrix3d velocityMoment = Eigen::Matrix3d::Zero();
-        Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-            const auto j = list.indices[k];
-            const scalar r = list.distances[k];
-            if (r < re && neighbourMask[j]) {
-                const scalar w = re / r - 1;
-                const Vector rij = positions[j] - positions[i];
-                velocityMoment += (w / (r * r)) * (u[j] - u[i]) * rij.transpose();
-                if (correctiveMatrix) {
-                    moment += (w / (r * r)) * rij * rij.transpose();
-                }
-            }
-        }
+        Eigen::Matrix3d moment;
+        visitGradientPairs(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix, moment,
+                           [&](std::uint32_t j, scalar weight, const Vector& rij) {
+                               velocityMoment += weight * (u[j] - u[i]) * rij.transpose();
+                           });
         Eigen::Matrix3d inverse;
         result[i] = correctiveMatrix && invertMoment(moment, kernel.dimension, inverse)
                         ? (velocityMoment * inverse).trace()

@@ -12,12 +12,7 @@ using namespace mps;
 
 TEST_CASE("a coarse dam break runs to 1 s and its surge arrives on time", "[solver][damBreak]")
 {
-    test::TankSpec spec;
-    spec.l0 = 0.02;
-    spec.tankColumns = 80;
-    spec.tankRows = 30;
-    spec.fluidColumns = 30;
-    spec.fluidRows = 15;
+    const test::TankSpec spec = test::coarseDamBreak();
     const scalar H = spec.fluidRows * spec.l0;
     const scalar rightWall = spec.tankColumns * spec.l0;
     const auto root = test::scratchCase("damBreak");

@@ -95,17 +95,12 @@ TEST_CASE("collision keeps two approaching particles apart", "[solver][models][c
     REQUIRE(with.exitCode == 0);
     REQUIRE(without.exitCode == 0);
     CHECK(with.minPairDistance > 0.3 * 0.9);  // rmin = 0.3 l0
-    CHECK(with.minPairDistance > without.minPairDistance + 0.2);     // nothing else stops isolated particles
+    CHECK(without.minPairDistance < 0.1);     // nothing else stops isolated particles
 }
 
 TEST_CASE("without shifting the dam break blows up", "[solver][models][shifting]")
 {
-    test::TankSpec spec;
-    spec.l0 = 0.02;
-    spec.tankColumns = 80;
-    spec.tankRows = 30;
-    spec.fluidColumns = 30;
-    spec.fluidRows = 15;
+    const test::TankSpec spec = test::coarseDamBreak();
     test::CaseFiles files(spec);
     files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.5;\n";
     files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\nwallBoundary dummyParticles;\n";

@@ -31,6 +31,18 @@ struct TankSpec {
     int wallLayers = 3;    // the first is `wall`, the others `dummy`
 };
 
+// Lobovsky's dam break at l0 = 0.02 m: a 0.6 x 0.3 m column in a 1.6 m tank.
+inline TankSpec coarseDamBreak()
+{
+    TankSpec spec;
+    spec.l0 = 0.02;
+    spec.tankColumns = 80;
+    spec.tankRows = 30;
+    spec.fluidColumns = 30;
+    spec.fluidRows = 15;
+    return spec;
+}
+
 inline ParticleFields makeTank(const TankSpec& spec)
 {
     std::vector<Vector> x;
