@@ -11,6 +11,19 @@
 
 using namespace mps;
 
+namespace {
+
+// A 15 x 15 lattice block at l0 = 0.01 m with the default radii and every particle taking part.
+struct Block {
+    scalar l0 = 0.01;
+    std::vector<Vector> x = test::squareLattice(15, 15, l0);
+    KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    std::vector<std::uint8_t> all = test::allOf(x.size());
+};
+
+} // namespace
+
 TEST_CASE("n0 and lambda of the 2D lattice match the published values", "[kernel]")
 {
     const scalar l0 = 0.005;
@@ -28,11 +41,8 @@ TEST_CASE("n0 and lambda of the 2D lattice match the published values", "[kernel
 TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^2 is 2d",
           "[operators]")
 {
-    const scalar l0 = 0.01;
-    const auto x = test::squareLattice(15, 15, l0);
-    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
-    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
-    const auto all = test::allOf(x.size());
+    const Block block;
+    const auto& [l0, x, kernel, list, all] = block;
     const std::size_t centre = 7 * 15 + 7;  // 7 l0 from every edge: a full 4 l0 neighbourhood
 
     const Vector slope(3.0, -2.0, 0.0);
@@ -67,11 +77,8 @@ TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^
 TEST_CASE("the corrective matrix makes the gradient exact on a one-sided neighbourhood",
           "[operators]")
 {
-    const scalar l0 = 0.01;
-    const auto x = test::squareLattice(15, 15, l0);
-    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
-    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
-    const auto all = test::allOf(x.size());
+    const Block block;
+    const auto& [l0, x, kernel, list, all] = block;
     // Hydrostatic pressure, zero on the top row: the top row's neighbours all lie below it.
     const scalar rhoG = 9810;
     const scalar top = x.back().y();
@@ -104,11 +111,8 @@ TEST_CASE("the corrective matrix makes the gradient exact on a one-sided neighbo
 
 TEST_CASE("the divergence of a linear velocity field is exact in the interior", "[operators]")
 {
-    const scalar l0 = 0.01;
-    const auto x = test::squareLattice(15, 15, l0);
-    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
-    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
-    const auto all = test::allOf(x.size());
+    const Block block;
+    const auto& [l0, x, kernel, list, all] = block;
     std::vector<Vector> u(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
         u[i] = Vector(2.0 * x[i].x() + 0.5 * x[i].y(), -3.0 * x[i].y() + 1.0, 0);  // div u = -1
