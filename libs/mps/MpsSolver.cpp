@@ -95,7 +95,8 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& function
     if (!(rho_ > 0)) {
         throw properties.error("rho", "density rho must be positive");
     }
-    pressureSettings_ = PressureSolverSettings::read(case_.readSystem("mpsSolution"));
+    const Dictionary solution = case_.readSystem("mpsSolution");
+    pressureSettings_ = PressureSolverSettings::read(solution);
     pressureSolver_ = PressureSolver::New(pressureSettings_);
     if (pressureSolver_->needsSymmetricMatrix() && hasNeumannRows(schemes_.wallBoundary)) {
         throw Error("pressure solver " + pressureSettings_.solver +
@@ -108,7 +109,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& function
     domain_ = schemes_.domain ? *schemes_.domain : lattice_.defaultDomain();
 
     readStartTime();
-    runaway_ = RunawayLimits::read(case_.readSystem("mpsSolution"),
+    runaway_ = RunawayLimits::read(solution,
                                    defaultMaxSpeed(models_->bodyForce(time_), domain_.max - domain_.min,
                                                    maxFluidSpeed()));
 

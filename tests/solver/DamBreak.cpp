@@ -23,7 +23,7 @@ TEST_CASE("a coarse dam break runs to 1 s and its surge arrives on time", "[solv
     files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\nwallBoundary dummyParticles;\n";
     files.write(root, test::makeTank(spec));
     const auto run = test::runTool("mpsSolve", root);
-    INFO(run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0));
+    INFO(run.tail());
     REQUIRE(run.exitCode == 0);
     CHECK(run.log.find("Particles removed (left the domain): 0;") != std::string::npos);
 

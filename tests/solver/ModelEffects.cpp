@@ -34,7 +34,7 @@ Statistics runWithStatistics(const std::string& name, test::CaseFiles files, con
     REQUIRE(in);
     Statistics result;
     result.exitCode = run.exitCode;
-    result.log = run.log.substr(run.log.size() > 2000 ? run.log.size() - 2000 : 0);
+    result.log = run.tail(2000);
     std::string line;
     int rows = 0;
     while (std::getline(in, line)) {

@@ -43,7 +43,7 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
     files.write(root, initial);
 
     const auto run = test::runTool("mpsSolve", root);
-    INFO(run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0));
+    INFO(run.tail());
     REQUIRE(run.exitCode == 0);
 
     const Case tank(root);
@@ -113,7 +113,7 @@ TEST_CASE("still water keeps its particles, its surface and its bottom pressure 
     files.text["system/controlDict"] += "endTime 0.1;\nwriteInterval 0.02;\n";
     files.write(root, test::makeTank(spec));
     const auto run = test::runTool("mpsSolve", root);
-    INFO(run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0));
+    INFO(run.tail());
     REQUIRE(run.exitCode == 0);
     CHECK(run.log.find("ExecutionTime") != std::string::npos);
     CHECK(run.log.find("us per particle-step") != std::string::npos);
@@ -163,7 +163,7 @@ TEST_CASE("with the still-water settings the tank stays at rest for 0.5 s", "[so
     files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.05;\n";
     files.write(root, test::makeTank(spec));
     const auto run = test::runTool("mpsSolve", root);
-    INFO(run.log.substr(run.log.size() > 3000 ? run.log.size() - 3000 : 0));
+    INFO(run.tail());
     REQUIRE(run.exitCode == 0);
 
     const Case tank(root);

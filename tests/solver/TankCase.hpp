@@ -119,6 +119,12 @@ inline std::filesystem::path scratchCase(const std::string& name)
 struct RunResult {
     int exitCode = -1;
     std::string log;
+
+    // The end of the log, for a failing test's message.
+    std::string tail(std::size_t characters = 3000) const
+    {
+        return log.substr(log.size() > characters ? log.size() - characters : 0);
+    }
 };
 
 // Runs a built tool on the case and returns its exit code and combined output.
