@@ -12,6 +12,7 @@ function(mps_add_test folder)
     target_compile_definitions(${name} PRIVATE
         MPS_TEST_DATA_DIR="${MPS_TEST_DATA_DIR}"
         MPS_BINARY_DIR="${PROJECT_BINARY_DIR}/bin"
+        MPS_ETC_DIR="${PROJECT_SOURCE_DIR}/etc"
         MPS_SHARED_DATA_DIR="${MPS_SHARED_DATA_DIR}")
     add_test(NAME ${folder} COMMAND ${name} --use-colour no)
     set_tests_properties(${folder} PROPERTIES LABELS ${folder})

@@ -5,7 +5,8 @@
 //     Reads FoamFile headers, `keyword value;` entries, sub-dictionaries `name { ... }`,
 //     lists `( ... )` and counted lists `N( ... )` (nested), scalars, labels, words,
 //     quoted strings, vectors `(x y z)`, switches (yes/no on/off true/false),
-//     `//` and `/* */` comments, `#include "file"` (relative to the including file)
+//     `//` and `/* */` comments, `#include "file"` (relative to the including file),
+//     `#includeEtc "caseDicts/..."` (from the suite's etc folder)
 //     and `$keyword` / `$sub.keyword` macros (`$:top.keyword` from the top level;
 //     a `$name` standing alone as an entry merges a sub-dictionary).
 //     Entries keep their order and the line they came from, so every error can name
@@ -22,7 +23,9 @@
 //       All macros of one read may copy at most 100000 tokens and entries, so macros that
 //       copy each other doubling at every step end in an error rather than a hang.
 //     - `#include "file"` resolves relative to the including file's folder; an include
-//       cycle is an error naming the chain. Other `#` directives are errors.
+//       cycle is an error naming the chain. `#includeEtc "name"` reads
+//       $MPS_PROJECT_DIR/etc/name, else the etc folder of the source tree the tools were
+//       built from (so ctest and a fresh shell find it too). Other `#` directives are errors.
 //     - A stray `;` between entries is ignored. `[ ]` (dimension sets) are kept as tokens
 //       so files such as constant/g read; no typed look-up interprets them.
 //     - checkKeywords() always accepts `FoamFile`, the header every file carries.

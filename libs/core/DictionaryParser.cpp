@@ -2,6 +2,7 @@
 #include "core/DictionaryTokenizer.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -19,6 +20,34 @@ constexpr std::size_t maxNesting = 200;
 // expansions of one read may copy turns that into an error instead of a hang. Real
 // dictionaries copy a few hundred tokens at most.
 constexpr std::size_t maxMacroCopies = 100000;
+
+// `#includeEtc "caseDicts/..."`: the file under the suite's etc folder, as OpenFOAM's
+// #includeEtc finds its own: $MPS_PROJECT_DIR/etc (set by etc/bashrc), else the etc folder
+// of the source tree the tools were built from.
+fs::path etcFile(const fs::path& name, const SourcePosition& requestedAt)
+{
+    if (name.is_absolute()) {
+        throw Error("#includeEtc takes a path inside the etc folder, not the absolute path '" +
+                        name.string() + "' (use #include for that)",
+                    requestedAt);
+    }
+    std::vector<fs::path> folders;
+    if (const char* project = std::getenv("MPS_PROJECT_DIR"); project && *project) {
+        folders.push_back(fs::path(project) / "etc");
+    }
+    folders.push_back(MPS_ETC_DIR);
+    std::error_code ec;
+    for (const auto& folder : folders) {
+        if (fs::is_regular_file(folder / name, ec)) {
+            return (folder / name).lexically_normal();
+        }
+    }
+    std::string searched;
+    for (const auto& folder : folders) {
+        searched += (searched.empty() ? "" : ", ") + folder.string();
+    }
+    throw Error("#includeEtc: no file '" + name.string() + "' in " + searched, requestedAt);
+}
 
 bool isPunctuation(const Token& token, const char* text)
 {
@@ -144,17 +173,22 @@ private:
     void parseDirective(std::vector<Token>& tokens, std::size_t& pos, Dictionary& dict)
     {
         const Token& directive = tokens[pos++];
-        if (directive.text != "#include") {
-            throw Error("unknown directive '" + directive.text + "' (only #include is supported)", directive.where);
+        const bool fromEtc = directive.text == "#includeEtc";
+        if (directive.text != "#include" && !fromEtc) {
+            throw Error("unknown directive '" + directive.text +
+                            "' (only #include and #includeEtc are supported)",
+                        directive.where);
         }
         if (pos >= tokens.size() || tokens[pos].kind != Token::Kind::string) {
-            throw Error("expected a quoted file name after #include, found "
+            throw Error("expected a quoted file name after " + directive.text + ", found "
                             + (pos < tokens.size() ? describe(tokens[pos]) : std::string("the end of the file")),
                         directive.where);
         }
         const fs::path name = tokens[pos++].text;
         const fs::path includer = directive.where.file;
-        const fs::path file = name.is_absolute() ? name : (includer.parent_path() / name).lexically_normal();
+        const fs::path file = fromEtc ? etcFile(name, directive.where)
+                              : name.is_absolute() ? name
+                                                   : (includer.parent_path() / name).lexically_normal();
         const fs::path fileIdentity = identity(file.string());
         for (std::size_t i = 0; i < includeIdentities_.size(); ++i) {
             if (includeIdentities_[i] == fileIdentity) {

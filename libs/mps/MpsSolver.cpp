@@ -202,7 +202,8 @@ void MpsSolver::logSetup()
       << name(schemes_.freeSurface.scheme) << ", wallBoundary " << name(schemes_.wallBoundary)
       << ", densityErrorCompensation " << (schemes_.densityErrorCompensation ? "yes" : "no")
       << ", clampNegativePressure " << (schemes_.clampNegativePressure ? "yes" : "no")
-      << ", source relaxation " << schemes_.sourceRelaxation << ", compressibility "
+      << ", source " << (schemes_.divergenceSource ? "divergence + density" : "density")
+      << " (relaxation " << schemes_.sourceRelaxation << "), compressibility "
       << schemes_.compressibility
       << ", neighbourSearch " << schemes_.neighbourSearch << "\n";
     s << "Threads: " << threads_

@@ -155,7 +155,7 @@ TEST_CASE("Macro and include errors", "[dictionary][errors]")
     }
     SECTION("unknown directive")
     {
-        CHECK(parseError("#calc \"1 + 2\";") == "system/testDict:1: unknown directive '#calc' (only #include is supported)");
+        CHECK(parseError("#calc \"1 + 2\";") == "system/testDict:1: unknown directive '#calc' (only #include and #includeEtc are supported)");
         CHECK(parseError("a #include;") == "system/testDict:1: directive '#include' inside the value of keyword 'a'");
     }
     SECTION("include without a quoted file name")
@@ -170,6 +170,15 @@ TEST_CASE("Macro and include errors", "[dictionary][errors]")
                      + "/system/nothere': no such file");
         CHECK(parseError("#include \"../dictionaries\"", dataDir + "/x")
               == dataDir + "/x:1: cannot open include file '" + dataDir + "': not a regular file");
+    }
+    SECTION("#includeEtc of a file the etc folder does not have, or of an absolute path")
+    {
+        const std::string message = parseError("a 1;\n#includeEtc \"caseDicts/nothere\"\n");
+        CHECK(message.starts_with("system/testDict:2: #includeEtc: no file 'caseDicts/nothere' in "));
+        CHECK(message.ends_with(std::string(MPS_ETC_DIR)));
+        CHECK(parseError("#includeEtc \"/etc/passwd\"") ==
+              "system/testDict:1: #includeEtc takes a path inside the etc folder, not the absolute "
+              "path '/etc/passwd' (use #include for that)");
     }
     SECTION("include cycle")
     {

@@ -6,7 +6,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 using namespace mps;
 using mps::test::errorMessage;
@@ -213,4 +218,38 @@ TEST_CASE("Entries, keywords and sub-dictionaries are found by name", "[dictiona
     CHECK(dict.findDict("s")->get<label>("b") == 2);
     CHECK(dict.findEntry("a")->where().str() == "system/find:1");
     CHECK(dict.subDict("s").where().str() == "system/find:2");
+}
+
+TEST_CASE("#includeEtc reads the suite's etc folder; later entries override it", "[dictionary]")
+{
+    // The stabilised schemes as a case includes them, with one coefficient changed after.
+    const auto dict = Dictionary::parse("#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n"
+                                        "pressureEquation { relaxation 0.05; }\n",
+                                        "system/mpsSchemes");
+    CHECK(dict.getWord("wallBoundary", {"neumann", "neumannLayers"}) == "neumannLayers");
+    CHECK(dict.get<bool>("gradientCorrection"));
+    CHECK(dict.subDict("pressureEquation").get<scalar>("relaxation") == 0.05);
+    CHECK(dict.subDict("pressureEquation").get<bool>("divergenceSource"));
+}
+
+TEST_CASE("#includeEtc prefers $MPS_PROJECT_DIR/etc to the built-in etc folder", "[dictionary]")
+{
+    const auto project = std::filesystem::temp_directory_path() /
+                         ("mps-test-includeEtc-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(project / "etc" / "caseDicts" / "stabilised");
+    {
+        std::ofstream(project / "etc" / "caseDicts" / "stabilised" / "mpsSchemes") << "gradientCorrection no;\n";
+    }
+    const char* previous = std::getenv("MPS_PROJECT_DIR");
+    const std::string saved = previous ? previous : "";
+    ::setenv("MPS_PROJECT_DIR", project.c_str(), 1);
+    const auto dict = Dictionary::parse("#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n", "system/mpsSchemes");
+    if (previous) {
+        ::setenv("MPS_PROJECT_DIR", saved.c_str(), 1);
+    } else {
+        ::unsetenv("MPS_PROJECT_DIR");
+    }
+    std::filesystem::remove_all(project);
+    CHECK_FALSE(dict.get<bool>("gradientCorrection"));
+    CHECK_FALSE(dict.found("wallBoundary"));
 }

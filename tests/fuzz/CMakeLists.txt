@@ -47,7 +47,8 @@ target_link_options(mpsCoreFuzz PUBLIC ${sanitizers})
 # The suite's version, as libs/core/CMakeLists.txt passes it (for the banner).
 file(READ ${mps_root}/CMakeLists.txt mps_top_level)
 string(REGEX MATCH "project\\(mps VERSION ([0-9.]+)" mps_project "${mps_top_level}")
-target_compile_definitions(mpsCoreFuzz PRIVATE MPS_VERSION="${CMAKE_MATCH_1}")
+target_compile_definitions(mpsCoreFuzz PRIVATE MPS_VERSION="${CMAKE_MATCH_1}"
+                                                 MPS_ETC_DIR="${mps_root}/etc")
 
 foreach(target fuzzDictionary fuzzFieldFile)
     add_executable(${target} targets/${target}.cpp)

@@ -14,15 +14,13 @@ namespace {
 constexpr scalar g = 9.81;
 constexpr scalar rho = 1000;
 
-// The settings that hold still water best (docs/solver.md, "Still-tank investigation"):
+// The stabilised set (etc/caseDicts/stabilised, docs/solver.md "Two sets of settings"):
 // Neumann condition on all wall layers, corrected gradient, mixed source, and shifting that
 // moves the velocity with the particle. The paper's set turns the tank into sloshing.
-void useStillWaterSettings(test::CaseFiles& files)
+void useStabilisedSettings(test::CaseFiles& files)
 {
-    files.text["system/mpsSchemes"] +=
-        "wallBoundary neumannLayers;\ngradientCorrection yes;\n"
-        "pressureEquation { relaxation 0.01; divergenceSource yes; }\n";
-    files.text["constant/mpsModels"] += "shiftingCoeffs { correctVelocity yes; }\n";
+    files.text["system/mpsSchemes"] += "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n";
+    files.text["constant/mpsModels"] += "#includeEtc \"caseDicts/stabilised/mpsModels\"\n";
 }
 
 } // namespace
@@ -37,7 +35,7 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
     const scalar depth = spec.fluidRows * spec.l0;
     const auto root = test::scratchCase("stillTank");
     test::CaseFiles files(spec);
-    useStillWaterSettings(files);
+    useStabilisedSettings(files);
     files.text["system/controlDict"] += "endTime 2;\nwriteInterval 0.1;\n";
     const ParticleFields initial = test::makeTank(spec);
     files.write(root, initial);
@@ -153,13 +151,13 @@ TEST_CASE("still water keeps its particles, its surface and its bottom pressure 
     }
 }
 
-TEST_CASE("with the still-water settings the tank stays at rest for 0.5 s", "[solver][stillTankSettings]")
+TEST_CASE("with the stabilised settings the tank stays at rest for 0.5 s", "[solver][stillTankSettings]")
 {
     test::TankSpec spec;
     const scalar depth = spec.fluidRows * spec.l0;
     const auto root = test::scratchCase("stillTankSettings");
     test::CaseFiles files(spec);
-    useStillWaterSettings(files);
+    useStabilisedSettings(files);
     files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.05;\n";
     files.write(root, test::makeTank(spec));
     const auto run = test::runTool("mpsSolve", root);

@@ -33,6 +33,23 @@ def without_model(model):
     return change
 
 
+def appended(text):
+    """A change that appends `text` to a dictionary file (later entries override earlier
+    ones and sub-dictionaries merge, so this also adds keys to an existing one)."""
+    def change(original):
+        return original.rstrip("\n") + "\n\n" + text
+    change.__name__ = "appended"
+    return change
+
+
+# The stabilised set of etc/caseDicts/stabilised (docs/solver.md, "Two sets of settings"),
+# included last so that it wins over the tutorial's own entries.
+STABILISED = {
+    "system/mpsSchemes": appended('#includeEtc "caseDicts/stabilised/mpsSchemes"\n'),
+    "constant/mpsModels": appended('#includeEtc "caseDicts/stabilised/mpsModels"\n'),
+}
+
+
 def _schemes(key, value):
     return {"system/mpsSchemes": {key: value}}
 
@@ -51,6 +68,8 @@ VARIANTS = {
                       {"system/mpsSolution": {"tolerance": "1e-4"}}),
     "tolerance1e-6": ("pressure tolerance 1e-6 instead of 1e-8",
                       {"system/mpsSolution": {"tolerance": "1e-6"}}),
+    "stabilised": ("neumannLayers walls, corrected gradient, mixed source (relaxation 0.01), "
+                   "velocity-correcting shifting", STABILISED),
     "cellLinked": ("neighbourSearch cellLinked instead of smallCellVerlet",
                    _schemes("neighbourSearch", "cellLinked")),
 }
