@@ -8,7 +8,11 @@
 // Open targets, [!mayfail] (measured 13 December 2026 at these settings): when the blocks
 // meet (t = 0.088 s) the pressure throws particles out at 135 U, the energy grows 500-fold
 // and 78 of 100 particles leave the domain, without the solver stopping; the drop meets
-// every bound but the energy (+10 % at the impact).
+// every bound but the energy (+10 % at the impact). With the stabilised set
+// (etc/caseDicts/stabilised) nothing is lost in either and the speeds stay bounded (blocks
+// 1.99 U, drop 1.87 sqrt(2 g H)), but the velocity that set's shifting adds (dr/dt) turns
+// the squeeze of an impact into a rebound: energy +6.4 % (blocks) and +18 % (drop), and the
+// blocks' mean density error reaches 10 %; those stay open targets.
 
 #include "StabilityBounds.hpp"
 
@@ -16,14 +20,14 @@ using namespace mps;
 
 namespace {
 
-const test::StabilityRun& blocks()
+const test::StabilityRun& blocks(const std::string& settings = "")
 {
-    return test::stabilityRun("blockCollision", {"-coarsen", "2", "-time", "0.5"});
+    return test::stabilityRun("blockCollision", {"-coarsen", "2", "-time", "0.5"}, settings);
 }
 
-const test::StabilityRun& drop()
+const test::StabilityRun& drop(const std::string& settings = "")
 {
-    return test::stabilityRun("dropImpact", {"-coarsen", "2", "-time", "0.5"});
+    return test::stabilityRun("dropImpact", {"-coarsen", "2", "-time", "0.5"}, settings);
 }
 
 } // namespace
@@ -51,4 +55,36 @@ TEST_CASE("drop into a pool: a stable run, nothing lost, bounded speed", "[stabi
 TEST_CASE("drop into a pool: no energy gain (open target)", "[stability][dropImpact][!mayfail]")
 {
     test::checkNoEnergyGain(drop());
+}
+
+TEST_CASE("colliding blocks, stabilised set: nothing lost", "[stability][blockCollision][stabilised]")
+{
+    const auto& run = blocks("stabilised");
+    INFO(run.logTail());
+    REQUIRE(run.exitCode == 0);
+    CHECK(run.allFinite());
+    CHECK(run.min("minPairDistance") >= test::pairDistanceFloor);
+    test::checkNoParticleLost(run);
+}
+
+TEST_CASE("colliding blocks, stabilised set: density, energy and speed (open target)",
+          "[stability][blockCollision][stabilised][!mayfail]")
+{
+    test::checkStableRun(blocks("stabilised"));
+    test::checkNoEnergyGain(blocks("stabilised"));
+    test::checkSpeedBound(blocks("stabilised"), 2);
+}
+
+TEST_CASE("drop into a pool, stabilised set: a stable run, nothing lost, bounded speed",
+          "[stability][dropImpact][stabilised]")
+{
+    test::checkStableRun(drop("stabilised"));
+    test::checkNoParticleLost(drop("stabilised"));
+    test::checkSpeedBound(drop("stabilised"), 2);
+}
+
+TEST_CASE("drop into a pool, stabilised set: no energy gain (open target)",
+          "[stability][dropImpact][stabilised][!mayfail]")
+{
+    test::checkNoEnergyGain(drop("stabilised"));
 }

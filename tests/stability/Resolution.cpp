@@ -8,7 +8,9 @@
 // lost, the energy grows 2.5 % and the fastest particle reaches 2.7 sqrt(2 g H). At maxCo 5
 // the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
 // 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
-// have left the domain or outrun 10 sqrt(2 g h) = 34 m/s.
+// have left the domain or outrun 10 sqrt(2 g h) = 34 m/s. With the stabilised set
+// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and stays at 1.51 sqrt(2 g H),
+// but its energy grows 4 % (an open target).
 
 #include "StabilityBounds.hpp"
 
@@ -19,9 +21,9 @@ using namespace mps;
 
 namespace {
 
-const test::StabilityRun& fine()
+const test::StabilityRun& fine(const std::string& settings = "")
 {
-    return test::stabilityRun("fineResolution", {"-coarsen", "2", "-time", "1"});
+    return test::stabilityRun("fineResolution", {"-coarsen", "2", "-time", "1"}, settings);
 }
 
 } // namespace
@@ -37,6 +39,20 @@ TEST_CASE("a dam break at maxCo 0.5: nothing lost, no energy gain, bounded speed
     test::checkNoParticleLost(fine());
     test::checkNoEnergyGain(fine());
     test::checkSpeedBound(fine(), 2);
+}
+
+TEST_CASE("a dam break at maxCo 0.5, stabilised set: stable, nothing lost, bounded speed",
+          "[stability][fineResolution][stabilised]")
+{
+    test::checkStableRun(fine("stabilised"));
+    test::checkNoParticleLost(fine("stabilised"));
+    test::checkSpeedBound(fine("stabilised"), 2);
+}
+
+TEST_CASE("a dam break at maxCo 0.5, stabilised set: no energy gain (open target)",
+          "[stability][fineResolution][stabilised][!mayfail]")
+{
+    test::checkNoEnergyGain(fine("stabilised"));
 }
 
 TEST_CASE("at maxCo 5 the solver writes only finite time folders", "[stability][largeCourant]")

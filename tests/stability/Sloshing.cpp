@@ -6,7 +6,8 @@
 // units of sqrt(2 g h), h the still depth 0.12 m, 2 (2.43 + 0.26) / 1.53 = 3.5.
 //
 // Open targets, [!mayfail] (measured 13 December 2026 at these settings): 2 particles leave
-// through the walls and the fastest reaches 5.5 sqrt(2 g h).
+// through the walls and the fastest reaches 5.5 sqrt(2 g h). With the stabilised set
+// (etc/caseDicts/stabilised) nothing is lost and the fastest stays at 0.82 sqrt(2 g h).
 
 #include "StabilityBounds.hpp"
 
@@ -14,9 +15,9 @@ using namespace mps;
 
 namespace {
 
-const test::StabilityRun& sloshing()
+const test::StabilityRun& sloshing(const std::string& settings = "")
 {
-    return test::stabilityRun("sloshing", {"-coarsen", "2", "-time", "0.25"});
+    return test::stabilityRun("sloshing", {"-coarsen", "2", "-time", "0.25"}, settings);
 }
 
 } // namespace
@@ -31,4 +32,12 @@ TEST_CASE("resonant sloshing: nothing lost, bounded speed (open target)",
 {
     test::checkNoParticleLost(sloshing());
     test::checkSpeedBound(sloshing(), 3.5);
+}
+
+TEST_CASE("resonant sloshing, stabilised set: stable, nothing lost, bounded speed",
+          "[stability][sloshing][stabilised]")
+{
+    test::checkStableRun(sloshing("stabilised"));
+    test::checkNoParticleLost(sloshing("stabilised"));
+    test::checkSpeedBound(sloshing("stabilised"), 3.5);
 }

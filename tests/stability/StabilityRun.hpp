@@ -9,6 +9,7 @@
 //
 // Usage
 //     const auto& run = mps::test::stabilityRun("damBreak", {"-coarsen", "2", "-time", "0.5"});
+//     const auto& stabilised = mps::test::stabilityRun("damBreak", {...}, "stabilised");
 //     REQUIRE(run.exitCode == 0);
 //     CHECK(run.min("minPairDistance") > 0.3);
 
@@ -128,12 +129,13 @@ inline void readStatistics(StabilityRun& run)
     }
 }
 
-// runCase OPTIONS CASE <scratch>, with the built tools first on PATH.
-inline StabilityRun runStabilityCase(const std::string& name, const std::vector<std::string>& options)
+// runCase OPTIONS CASE <scratch>, with the built tools first on PATH; `label` names the run.
+inline StabilityRun runStabilityCase(const std::string& name, const std::vector<std::string>& options,
+                                     const std::string& label)
 {
     StabilityRun run;
     run.root = std::filesystem::temp_directory_path() /
-               ("mps-test-stability-" + std::to_string(::getpid()) + "-" + name);
+               ("mps-test-stability-" + std::to_string(::getpid()) + "-" + label);
     const std::string stability = std::string(MPS_SOURCE_DIR) + "/tutorials/stability";
     std::string command = "PATH='" + std::string(MPS_BINARY_DIR) + "':\"$PATH\" '" + stability + "/runCase'";
     for (const auto& option : options) {
@@ -168,12 +170,18 @@ struct StabilityRuns {
 
 // The run of `name` with these options, made once per test program: a case's bounds that
 // the solver meets and its open targets are separate test cases over the same run.
-inline const StabilityRun& stabilityRun(const std::string& name, const std::vector<std::string>& options)
+// `settings` names a set of etc/caseDicts (runCase -settings), "" the case's own.
+inline const StabilityRun& stabilityRun(const std::string& name, std::vector<std::string> options,
+                                        const std::string& settings = "")
 {
     static StabilityRuns runs;
-    auto found = runs.byName.find(name);
+    const std::string label = settings.empty() ? name : name + "-" + settings;
+    auto found = runs.byName.find(label);
     if (found == runs.byName.end()) {
-        found = runs.byName.emplace(name, runStabilityCase(name, options)).first;
+        if (!settings.empty()) {
+            options.insert(options.end(), {"-settings", settings});
+        }
+        found = runs.byName.emplace(label, runStabilityCase(name, options, label)).first;
     }
     return found->second;
 }

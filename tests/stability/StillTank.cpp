@@ -5,10 +5,12 @@
 // column sinking or rising by 1 % of H/2); no free-surface particle appears more than 3 l0
 // below the surface; the interior number density stays within 1 % of n0 on average.
 //
-// The rest is the open target, [!mayfail]: the present solver's still tank starts to slosh
-// within 0.5 s (docs/solver.md, "Still-tank investigation"). Measured 13 December 2026 at
-// these settings: 3.9 m/s (bound 0.042 m/s), energy +21 %, 30 surface particles deep
-// inside, mean density error 1.2 %. These checks must pass once the drift is fixed.
+// With the paper's schemes, as committed, the rest is an open target, [!mayfail]: the tank
+// starts to slosh within 0.5 s (docs/solver.md, "Still-tank investigation"). Measured 13
+// December 2026 at these settings: 3.9 m/s (bound 0.042 m/s), energy +21 %, 30 surface
+// particles deep inside, mean density error 1.2 %. The stabilised set (etc/caseDicts/
+// stabilised) meets the energy, surface and density bounds (+0.24 %, none deep, 0.66 %);
+// its speed, 0.079 m/s at the worst step, stays an open target.
 
 #include "StabilityBounds.hpp"
 
@@ -18,9 +20,23 @@ using namespace mps;
 
 namespace {
 
-const test::StabilityRun& stillTank()
+const test::StabilityRun& stillTank(const std::string& settings = "")
 {
-    return test::stabilityRun("stillTank", {"-coarsen", "2", "-time", "0.2"});
+    return test::stabilityRun("stillTank", {"-coarsen", "2", "-time", "0.2"}, settings);
+}
+
+scalar speedBound(const test::StabilityRun& run)
+{
+    return 0.03 * std::sqrt(9.81 * run.header.at("height"));
+}
+
+// Energy within 1 %, no surface particle deep inside, interior density within 1 % of n0.
+void checkLevelSurface(const test::StabilityRun& run)
+{
+    CHECK(std::abs(run.min("energyChange")) <= 0.01);
+    CHECK(run.max("energyChange") <= 0.01);
+    CHECK(run.max("deepSurface") == 0);
+    CHECK(run.mean("densityDeviation") <= 0.01);
 }
 
 } // namespace
@@ -37,11 +53,25 @@ TEST_CASE("still water stays at rest with a level surface (open target)",
 {
     const auto& run = stillTank();
     REQUIRE(!run.columns.empty());
-    const scalar speedBound = 0.03 * std::sqrt(9.81 * run.header.at("height"));
-    INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound << " m/s");
-    CHECK(run.max("maxSpeed") <= speedBound);
-    CHECK(std::abs(run.min("energyChange")) <= 0.01);
-    CHECK(run.max("energyChange") <= 0.01);
-    CHECK(run.max("deepSurface") == 0);
-    CHECK(run.mean("densityDeviation") <= 0.01);
+    INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound(run) << " m/s");
+    CHECK(run.max("maxSpeed") <= speedBound(run));
+    checkLevelSurface(run);
+}
+
+TEST_CASE("still water, stabilised set: stable, nothing lost, level surface, n near n0",
+          "[stability][stillTank][stabilised]")
+{
+    const auto& run = stillTank("stabilised");
+    test::checkStableRun(run);
+    test::checkNoParticleLost(run);
+    checkLevelSurface(run);
+}
+
+TEST_CASE("still water, stabilised set: at rest (open target)",
+          "[stability][stillTank][stabilised][!mayfail]")
+{
+    const auto& run = stillTank("stabilised");
+    REQUIRE(!run.columns.empty());
+    INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound(run) << " m/s");
+    CHECK(run.max("maxSpeed") <= speedBound(run));
 }
