@@ -4,7 +4,9 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
@@ -12,14 +14,72 @@ namespace mps {
 
 namespace {
 
+// The circle's points as bits, 64 to a word: a neighbour's arc sets a run of bits a few
+// word operations at a time instead of point by point.
+class CirclePoints {
+public:
+    explicit CirclePoints(int points)
+        : points_(points), words_(static_cast<std::size_t>((points + 63) / 64))
+    {
+    }
+
+    void clear() { std::fill(words_.begin(), words_.end(), 0); }
+
+    // Sets points first..last (indices taken modulo the point count; last >= first).
+    void setArc(long first, long last)
+    {
+        if (last - first + 1 >= points_) {
+            setRange(0, points_);
+            return;
+        }
+        const long start = ((first % points_) + points_) % points_;
+        const long end = start + (last - first + 1);
+        setRange(start, std::min<long>(end, points_));
+        if (end > points_) {
+            setRange(0, end - points_);
+        }
+    }
+
+    bool all() const
+    {
+        for (std::size_t w = 0; w + 1 < words_.size(); ++w) {
+            if (words_[w] != ~std::uint64_t{0}) {
+                return false;
+            }
+        }
+        return words_.back() == lastWordMask();
+    }
+
+private:
+    // Bits [begin, end).
+    void setRange(long begin, long end)
+    {
+        while (begin < end) {
+            const long word = begin / 64;
+            const long from = begin % 64;
+            const long to = std::min<long>(64, from + (end - begin));
+            const std::uint64_t high = to == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << to) - 1;
+            words_[static_cast<std::size_t>(word)] |= high & ~((std::uint64_t{1} << from) - 1);
+            begin += to - from;
+        }
+    }
+
+    std::uint64_t lastWordMask() const
+    {
+        const int used = points_ - 64 * static_cast<int>(words_.size() - 1);
+        return used == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << used) - 1;
+    }
+
+    long points_;
+    std::vector<std::uint64_t> words_;
+};
+
 bool circleUncovered(std::size_t i, const NeighbourList& list, std::span<const Vector> positions,
-                     Mask coverMask, scalar radius, scalar cover, int points,
-                     std::vector<std::uint8_t>& covered)
+                     Mask coverMask, scalar radius, scalar cover, int points, CirclePoints& covered)
 {
     const scalar reach = radius + cover;
     const scalar spacing = 2 * std::numbers::pi / points;
-    std::fill(covered.begin(), covered.end(), 0);
-    int coveredCount = 0;
+    covered.clear();
     for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
         const auto j = list.indices[k];
         const scalar d = list.distances[k];
@@ -38,14 +98,12 @@ bool circleUncovered(std::size_t i, const NeighbourList& list, std::span<const V
         const scalar phi = std::atan2(delta.y(), delta.x());
         const auto first = static_cast<long>(std::ceil((phi - alpha) / spacing));
         const auto last = static_cast<long>(std::floor((phi + alpha) / spacing));
-        for (long m = first; m <= last; ++m) {
-            const long index = ((m % points) + points) % points;
-            if (!covered[index]) {
-                covered[index] = 1;
-                if (++coveredCount == points) {
-                    return false;
-                }
-            }
+        if (last < first) {
+            continue;  // an arc between two points
+        }
+        covered.setArc(first, last);
+        if (covered.all()) {
+            return false;
         }
     }
     return true;
@@ -81,7 +139,7 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
     const scalar cover = settings.coverRadius * kernel.l0;
 #pragma omp parallel reduction(+ : surface) if (count > parallelThreshold)
     {
-        std::vector<std::uint8_t> covered(static_cast<std::size_t>(settings.points));
+        CirclePoints covered(settings.points);
 #pragma omp for schedule(dynamic, 256)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
             flags[i] = candidates[i] && circleUncovered(static_cast<std::size_t>(i), list, positions,

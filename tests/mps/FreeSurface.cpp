@@ -64,3 +64,68 @@ TEST_CASE("the covered circle is uncovered by a neighbour farther than the cover
     CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, cover, flags) == 1);
     CHECK(flags[0] == 1);
 }
+
+namespace {
+
+// The covered-circle test point by point, as the paper states it: particle i is interior
+// when each of the `points` circle points lies within the cover radius of a neighbour.
+bool uncoveredPointByPoint(std::size_t i, const std::vector<Vector>& x, const NeighbourList& list,
+                           scalar radius, scalar cover, int points)
+{
+    for (int m = 0; m < points; ++m) {
+        const scalar angle = 2 * 3.14159265358979323846 * m / points;
+        const Vector point = x[i] + radius * Vector(std::cos(angle), std::sin(angle), 0);
+        bool covered = false;
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1] && !covered; ++k) {
+            covered = (x[list.indices[k]] - point).norm() <= cover;
+        }
+        if (!covered) {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+TEST_CASE("the covered circle marks arcs exactly as the point-by-point test", "[freeSurface]")
+{
+    const scalar l0 = 0.01;
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    for (const int points : {360, 64, 100}) {
+        for (const scalar disorder : {0.1, 0.3, 0.5}) {
+            // A perturbed block with holes, so that many particles are near the threshold.
+            auto x = test::squareLattice(16, 16, l0);
+            std::uint32_t state = 12345u + static_cast<std::uint32_t>(points);
+            auto random = [&] { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0 - 0.5; };
+            std::vector<Vector> kept;
+            for (auto& p : x) {
+                if (random() > 0.4) {
+                    continue;  // a tenth of the particles removed
+                }
+                kept.push_back(p + disorder * l0 * Vector(random(), random(), 0));
+            }
+            const NeighbourList list = test::bruteForceNeighbours(kept, kernel.maxRadius());
+            FreeSurfaceSettings settings;
+            settings.scheme = FreeSurfaceScheme::coveredCircle;
+            settings.points = points;
+            std::vector<scalar> n(kept.size(), kernel.n0);
+            const auto all = test::allOf(kept.size());
+            std::vector<std::uint8_t> flags(kept.size());
+            detectFreeSurface(settings, kernel, list, kept, n, all, all, flags);
+            std::size_t disagreements = 0;
+            std::size_t surface = 0;
+            for (std::size_t i = 0; i < kept.size(); ++i) {
+                const bool expected = uncoveredPointByPoint(i, kept, list, settings.circleRadius * l0,
+                                                            settings.coverRadius * l0, points);
+                disagreements += bool(flags[i]) != expected;
+                surface += expected;
+            }
+            INFO(points << " points, disorder " << disorder << ": " << surface << " of "
+                        << kept.size() << " on the surface");
+            CHECK(surface > 0);
+            CHECK(surface < kept.size());
+            CHECK(disagreements == 0);
+        }
+    }
+}
