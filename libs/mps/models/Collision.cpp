@@ -2,6 +2,8 @@
 
 #include "mps/Parallel.hpp"
 
+#include <algorithm>
+
 namespace mps {
 
 Collision::Collision(const ModelSetup& setup)
@@ -24,6 +26,16 @@ void Collision::collide(StepContext& context)
     constexpr auto fluid = static_cast<label>(ParticleType::fluid);
     constexpr auto wall = static_cast<label>(ParticleType::wall);
     change_.assign(types.size(), Vector::Zero());
+    // A pair closes by at most (|u_i| + |u_j|) dt in the step, so pairs farther apart than
+    // rmin + 2 max|u| dt cannot collide: their cached distance rules them out before any
+    // position or velocity is read (nearly every pair, while shifting keeps them ~l0 apart).
+    scalar maxSpeed = 0;
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        if (types[i] == fluid || types[i] == wall) {
+            maxSpeed = std::max(maxSpeed, u[i].norm());
+        }
+    }
+    const scalar reach = (rmin_ + 2 * maxSpeed * dt) * (1 + 1e-9);
 #pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (types[i] != fluid) {
@@ -31,6 +43,9 @@ void Collision::collide(StepContext& context)
         }
         Vector du = Vector::Zero();
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            if (list.distances[k] > reach) {
+                continue;
+            }
             const auto j = list.indices[k];
             if (types[j] != fluid && types[j] != wall) {
                 continue;
