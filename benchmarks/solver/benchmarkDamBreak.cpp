@@ -1,50 +1,133 @@
 // Description
 //     benchmarkDamBreak: runs the paper's dam break (Lobovsky et al. 2014 geometry: a
 //     0.6 x 0.3 m water column in a 1.61 x 0.6 m tank, l0 = 0.005 m, 120 x 60 = 7200 fluid
-//     particles, one wall and two dummy layers) for a fixed physical time with the default
-//     schemes and models (gravity shifting collision), built in code in a temporary case,
-//     and prints wall time, steps, microseconds per fluid particle-step and the stage table.
+//     particles, one wall and two dummy layers) for a fixed physical time, built in code in
+//     a temporary case, once per setting: the paper's schemes and models (gravity shifting
+//     collision) with the tutorials' pressure tolerance 1e-8, then the settings the study
+//     weighs. For each it prints the stage table,
+//     and at the end one line per setting: steps, processor and wall time, microseconds per
+//     fluid particle-step and the ratio of its processor time to the paper's, all from the
+//     same run of the program, so that the ratios hold on a shared machine.
 //
 // Usage
-//     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet]
+//     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]
+//     settings: paper numberDensitySurface stabilised laplacian2.1 tolerance1e-6 (default all)
 
 #include "TankCase.hpp"
 
 #include "mps/FunctionObject.hpp"
 #include "mps/MpsSolver.hpp"
 
+#include <ctime>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
+
+namespace {
+
+struct Setting {
+    const char* name;
+    const char* what;
+    const char* schemes;   // appended to system/mpsSchemes
+    const char* models;    // appended to constant/mpsModels
+    const char* tolerance; // of the pressure solve
+};
+
+const Setting settings[] = {
+    {"paper", "the paper's schemes (the solver's defaults)", "", "", "1e-8"},
+    {"numberDensitySurface", "freeSurface numberDensity (the dam-break tutorials')",
+     "freeSurface numberDensity;\n", "", "1e-8"},
+    {"stabilised", "etc/caseDicts/stabilised",
+     "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n",
+     "#includeEtc \"caseDicts/stabilised/mpsModels\"\n", "1e-8"},
+    {"laplacian2.1", "a 2.1 l0 Laplacian instead of 4 l0", "supportRadii { laplacian 2.1; }\n", "", "1e-8"},
+    {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "1e-6"},
+};
+
+struct Measured {
+    const Setting* setting;
+    mps::RunSummary summary;
+    double cpuSeconds;
+    double solveSeconds;
+};
+
+Measured run(const Setting& setting, const std::string& endTime, const std::string& search)
+{
+    mps::test::TankSpec spec;
+    spec.l0 = 0.005;
+    spec.tankColumns = 322;  // 1.61 m
+    spec.tankRows = 120;     // 0.6 m
+    spec.fluidColumns = 120;
+    spec.fluidRows = 60;
+    const auto root = std::filesystem::temp_directory_path() /
+                      ("mps-benchmark-damBreak-" + std::to_string(::getpid()) + "-" + setting.name);
+    mps::test::CaseFiles files(spec);
+    files.text["system/controlDict"] += "endTime " + endTime + ";\nwriteInterval 1000;\n";
+    files.text["system/mpsSchemes"] = "neighbourSearch " + search + ";\n" + setting.schemes;
+    files.text["constant/mpsModels"] += setting.models;
+    files.text["system/mpsSolution"] += "pressure { tolerance " + std::string(setting.tolerance) + "; }\n";
+    files.write(root, mps::test::makeTank(spec));
+
+    std::ostringstream log;  // the per-step lines are not part of the measurement's output
+    mps::FunctionObjectRegistry registry;
+    mps::MpsSolver solver(mps::Case(root), registry, log);
+    const std::clock_t start = std::clock();
+    const mps::RunSummary summary = solver.run();
+    const double cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    std::cout << "\n== " << setting.name << ": " << setting.what << "\n"
+              << "wall time " << summary.wallTime << " s, processor time " << cpu << " s, "
+              << summary.steps << " steps, "
+              << 1e6 * summary.wallTime / summary.fluidParticleSteps << " us per fluid particle-step\n";
+    solver.timers().print(std::cout, summary.fluidParticleSteps);
+    std::filesystem::remove_all(root);
+    return {&setting, summary, cpu, solver.timers().seconds(mps::TimedStage::solve)};
+}
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
     try {
         const std::string endTime = argc > 1 ? argv[1] : "0.1";
         const std::string search = argc > 2 ? argv[2] : "smallCellVerlet";
-        mps::test::TankSpec spec;
-        spec.l0 = 0.005;
-        spec.tankColumns = 322;  // 1.61 m
-        spec.tankRows = 120;     // 0.6 m
-        spec.fluidColumns = 120;
-        spec.fluidRows = 60;
-        const auto root = std::filesystem::temp_directory_path() /
-                          ("mps-benchmark-damBreak-" + std::to_string(::getpid()));
-        mps::test::CaseFiles files(spec);
-        files.text["system/controlDict"] += "endTime " + endTime + ";\nwriteInterval 1000;\n";
-        files.text["system/mpsSchemes"] = "neighbourSearch " + search + ";\n";
-        files.write(root, mps::test::makeTank(spec));
-
-        std::ostringstream log;  // the per-step lines are not part of the measurement's output
-        mps::FunctionObjectRegistry registry;
-        mps::MpsSolver solver(mps::Case(root), registry, log);
-        const mps::RunSummary summary = solver.run();
+        std::vector<const Setting*> chosen;
+        for (int a = 3; a < argc; ++a) {
+            const Setting* found = nullptr;
+            for (const auto& s : settings) {
+                found = std::string(argv[a]) == s.name ? &s : found;
+            }
+            if (!found) {
+                std::string valid;
+                for (const auto& s : settings) {
+                    valid += std::string(" ") + s.name;
+                }
+                throw std::runtime_error("unknown setting '" + std::string(argv[a]) + "'; valid:" + valid);
+            }
+            chosen.push_back(found);
+        }
+        if (chosen.empty()) {
+            for (const auto& s : settings) {
+                chosen.push_back(&s);
+            }
+        }
         std::cout << "dam break, 7200 fluid particles, l0 = 0.005 m, to t = " << endTime
-                  << " s, neighbourSearch " << search << "\n"
-                  << "wall time " << summary.wallTime << " s, " << summary.steps << " steps, "
-                  << 1e6 * summary.wallTime / summary.fluidParticleSteps
-                  << " us per fluid particle-step\n";
-        solver.timers().print(std::cout, summary.fluidParticleSteps);
-        std::filesystem::remove_all(root);
+                  << " s, neighbourSearch " << search << ", one run per setting\n";
+        std::vector<Measured> results;
+        for (const Setting* s : chosen) {
+            results.push_back(run(*s, endTime, search));
+        }
+        const double reference = results.front().cpuSeconds;
+        std::cout << "\nsetting                 steps  cpu (s)  wall (s)  us/particle-step (cpu)  solve (s)  cpu / "
+                  << results.front().setting->name << "\n";
+        for (const auto& r : results) {
+            std::cout << std::left << std::setw(22) << r.setting->name << std::right << std::setw(7)
+                      << r.summary.steps << std::fixed << std::setprecision(2) << std::setw(9)
+                      << r.cpuSeconds << std::setw(10) << r.summary.wallTime << std::setw(24)
+                      << 1e6 * r.cpuSeconds / r.summary.fluidParticleSteps << std::setw(11)
+                      << r.solveSeconds << std::setw(12) << std::setprecision(3)
+                      << r.cpuSeconds / reference << "\n"
+                      << std::defaultfloat;
+        }
         return 0;
     } catch (const std::exception& error) {
         std::cerr << "benchmarkDamBreak: " << error.what() << "\n";
