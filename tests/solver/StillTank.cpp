@@ -6,6 +6,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 using namespace mps;
 
@@ -25,18 +28,27 @@ void useStabilisedSettings(test::CaseFiles& files)
 
 } // namespace
 
-// Not run by default: over 2 s the best settings keep the speed at 0.03 to 0.05 m/s with
-// single samples up to 0.09 m/s (3% of sqrt(gH) is 0.042) and the bottom pressure of single
-// samples within about 10%, so this target of issue 4 is not met yet
-// (run it with `test_solver "[stillTank]"`).
+// Not run by default: this target of issue 4 is not met yet (run it with
+// `test_solver "[stillTank]"`). Measured 13 December 2026 with the stabilised set: max
+// speed 0.079 m/s (3 % of sqrt(gH) is 0.042); bed pressure, averaged over every step of the
+// last second, 4.7 % below rho g H (2.3 % below rho g (H - l0/2), the depth of the top
+// particles' centres, where MPS puts p = 0), while from step to step it varies by about
+// +-30 %, so single snapshots say little; 22 particles flagged at the end, one of them on
+// the bed.
 TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stillTank]")
 {
     test::TankSpec spec;  // 20 x 20 fluid particles, l0 = 0.01 m
     const scalar depth = spec.fluidRows * spec.l0;
+    const scalar width = spec.tankColumns * spec.l0;
     const auto root = test::scratchCase("stillTank");
     test::CaseFiles files(spec);
     useStabilisedSettings(files);
-    files.text["system/controlDict"] += "endTime 2;\nwriteInterval 0.1;\n";
+    // Bed sensors at a quarter, half and three quarters of the width, sampled every step.
+    std::ostringstream bed;
+    bed << "functions { bed { type probes; fields (p); method wallSensor; writeControl timeStep; "
+           "writeInterval 1; probeLocations ((" << 0.25 * width << " 0 0) (" << 0.5 * width
+        << " 0 0) (" << 0.75 * width << " 0 0)); } }\n";
+    files.text["system/controlDict"] += "endTime 2;\nwriteInterval 0.1;\n" + bed.str();
     const ParticleFields initial = test::makeTank(spec);
     files.write(root, initial);
 
@@ -48,10 +60,6 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
     const auto times = tank.times();
     REQUIRE(times.back().value == Approx(2.0));
 
-    // Bottom pressure, averaged over the last second: the pressure at y = 0 is the mean of
-    // the first fluid row (y = l0/2) and the wall layer (y = -l0/2), central half of the tank.
-    scalar bottomPressure = 0;
-    int samples = 0;
     scalar maxSpeed = 0;
     for (const auto& time : times) {
         const ParticleFields fields = readTimeFolder(tank, time.name);
@@ -62,28 +70,28 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
                 maxSpeed = std::max(maxSpeed, fields.U()[i].norm());
             }
         }
-        if (time.value < 1.0 - 1e-9) {
+    }
+
+    // Bed pressure: the three sensors' mean over every step of the last second.
+    std::ifstream probes(root / "postProcessing" / "bed" / "0" / "p");
+    REQUIRE(probes);
+    scalar bottomPressure = 0;
+    int samples = 0;
+    for (std::string line; std::getline(probes, line);) {
+        std::istringstream words(line);
+        scalar t = 0;
+        if (line.empty() || line[0] == '#' || !(words >> t) || t < 1.0) {
             continue;
         }
-        scalar sum = 0;
-        int count = 0;
-        for (std::size_t i = 0; i < fields.size(); ++i) {
-            const Vector& x = fields.position()[i];
-            const bool central = x.x() > 0.25 * spec.tankColumns * spec.l0 &&
-                                 x.x() < 0.75 * spec.tankColumns * spec.l0;
-            const bool bottomFluid = fields.isFluid(i) && x.y() < spec.l0;
-            const bool bottomWall = fields.type()[i] == 1 && std::abs(x.y() + 0.5 * spec.l0) < 1e-9;
-            if (central && (bottomFluid || bottomWall)) {
-                sum += fields.p()[i];
-                ++count;
-            }
+        for (scalar value = 0; words >> value;) {
+            bottomPressure += value;
+            ++samples;
         }
-        bottomPressure += sum / count;
-        ++samples;
     }
+    REQUIRE(samples > 0);
     bottomPressure /= samples;
     const scalar hydrostatic = rho * g * depth;
-    INFO("bottom pressure " << bottomPressure << " Pa, rho g H = " << hydrostatic << " Pa");
+    INFO("bed pressure " << bottomPressure << " Pa, rho g H = " << hydrostatic << " Pa");
     CHECK(std::abs(bottomPressure - hydrostatic) < 0.03 * hydrostatic);
     INFO("max speed " << maxSpeed << " m/s, sqrt(gH) = " << std::sqrt(g * depth));
     CHECK(maxSpeed < 0.03 * std::sqrt(g * depth));
