@@ -86,7 +86,7 @@ enum class FreeSurfaceScheme { numberDensity, coveredCircle };
 enum class WallBoundary { neumann, neumannLayers, dummyParticles };
 
 // Whether wall particles take their pressure from the Neumann condition (not the PPE).
-inline bool hasNeumannRows(WallBoundary wall) { return wall != WallBoundary::dummyParticles; }
+inline bool hasNeumannWalls(WallBoundary wall) { return wall != WallBoundary::dummyParticles; }
 
 struct FreeSurfaceSettings {
     FreeSurfaceScheme scheme = FreeSurfaceScheme::coveredCircle;

@@ -98,7 +98,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& function
     const Dictionary solution = case_.readSystem("mpsSolution");
     pressureSettings_ = PressureSolverSettings::read(solution);
     pressureSolver_ = PressureSolver::New(pressureSettings_);
-    if (pressureSolver_->needsSymmetricMatrix() && hasNeumannRows(schemes_.wallBoundary)) {
+    if (pressureSolver_->needsSymmetricMatrix() && hasNeumannWalls(schemes_.wallBoundary)) {
         throw Error("pressure solver " + pressureSettings_.solver +
                         " needs a symmetric matrix, but the Neumann wall rows make it "
                         "non-symmetric; use BiCGSTAB, UMFPACK or KLU, or 'wallBoundary "
@@ -296,7 +296,7 @@ void MpsSolver::updateMasks()
         // n; with Neumann layers they are walls like the first layer.
         interactingMask_[i] = types[i] != dummy || layers;
         densityMask_[i] = neumann ? types[i] != dummy : 1;
-        surfaceCandidates_[i] = hasNeumannRows(schemes_.wallBoundary) ? types[i] == fluid : types[i] != dummy;
+        surfaceCandidates_[i] = hasNeumannWalls(schemes_.wallBoundary) ? types[i] == fluid : types[i] != dummy;
         // Standard walls: dummies cover the wall particles' circles from outside.
         coverMask_[i] = neumann ? types[i] != dummy : 1;
     }
@@ -441,7 +441,7 @@ void MpsSolver::advance(scalar dt)
             velocityDivergence_.resize(count);
             // Neumann rows carry the wall's share of the projection, so walls stay out of div u*.
             divergence(list, kernel_, schemes_.gradientCorrection, particles_.position(), particles_.U(),
-                       hasNeumannRows(schemes_.wallBoundary) ? fluidMask_ : interactingMask_, fluidMask_,
+                       hasNeumannWalls(schemes_.wallBoundary) ? fluidMask_ : interactingMask_, fluidMask_,
                        velocityDivergence_);
             velocityDivergence = velocityDivergence_;
         }
@@ -488,7 +488,7 @@ void MpsSolver::advance(scalar dt)
         // information: p = 0 there is not the continuation of the fluid's field, and beside
         // the water line it would tilt the gradient towards the wall.
         for (std::size_t i = 0; i < count; ++i) {
-            minimumMask_[i] = interactingMask_[i] && system_.unknownOf[i] >= 0;
+            minimumMask_[i] = interactingMask_[i] && system_.solved(i);
             gradientMask_[i] = fluidMask_[i] || minimumMask_[i];
         }
         correct(particles_, list, kernel_, schemes_.gradient, schemes_.gradientCorrection, rho_, dt, startPositions_,

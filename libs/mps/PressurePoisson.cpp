@@ -44,7 +44,13 @@ DenseVector PressureSystem::gather(std::span<const scalar> p) const
 void PressureSystem::scatter(const DenseVector& x, std::span<scalar> p) const
 {
     for (std::size_t i = 0; i < p.size(); ++i) {
-        p[i] = unknownOf[i] < 0 ? 0 : x[unknownOf[i]];
+        if (unknownOf[i] >= 0) {
+            p[i] = x[unknownOf[i]];
+        } else if (partnerOf[i] >= 0) {
+            p[i] = x[unknownOf[partnerOf[i]]] + wallJump[i];
+        } else {
+            p[i] = 0;
+        }
     }
 }
 
@@ -53,75 +59,82 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
 {
     const NeighbourList& list = in.neighbours;
     const std::size_t count = list.particleCount();
-    const bool neumann = hasNeumannRows(wallBoundary);
+    const bool neumann = hasNeumannWalls(wallBoundary);
     // Dummies are walls with Neumann layers; otherwise they take no part in the equation.
     const bool dummiesAreWalls = wallBoundary == WallBoundary::neumannLayers;
     auto isWall = [&](label t) { return t == wall || (dummiesAreWalls && t == dummy); };
     auto ignored = [&](label t) { return t == dummy && !dummiesAreWalls; };
 
-    // Which particles carry an unknown pressure, and (Neumann) each wall's fluid partner.
-    system.unknownOf.assign(count, -1);
-    system.particleOf.clear();
-    std::vector<std::int64_t> partner(count, -1);
-    for (std::size_t i = 0; i < count; ++i) {
-        const label type = in.types[i];
-        bool solved = false;
-        if (type == fluid) {
-            solved = !in.freeSurface[i];
-        } else if (isWall(type)) {
-            if (neumann) {
-                partner[i] = nearestFluid(list, in.types, i);
-                solved = partner[i] >= 0 && !in.freeSurface[partner[i]];
-            } else {
-                solved = !in.freeSurface[i];
+    // Which particles carry an unknown pressure, and (Neumann) each wall's fluid partner
+    // and jump c_w. A wall is solved when its partner is.
+    const std::size_t rows = [&] {
+        system.unknownOf.assign(count, -1);
+        system.particleOf.clear();
+        for (std::size_t i = 0; i < count; ++i) {
+            const label type = in.types[i];
+            const bool solved = type == fluid ? !in.freeSurface[i]
+                                : !neumann && isWall(type) ? !in.freeSurface[i]
+                                                           : false;
+            if (solved) {
+                system.unknownOf[i] = static_cast<std::int64_t>(system.particleOf.size());
+                system.particleOf.push_back(static_cast<std::uint32_t>(i));
             }
         }
-        if (solved) {
-            system.unknownOf[i] = static_cast<std::int64_t>(system.particleOf.size());
-            system.particleOf.push_back(static_cast<std::uint32_t>(i));
+        return system.particleOf.size();
+    }();
+    system.partnerOf.assign(count, -1);
+    system.wallJump.assign(count, 0);
+    if (neumann) {
+        for (std::size_t i = 0; i < count; ++i) {
+            if (!isWall(in.types[i])) {
+                continue;
+            }
+            const std::int64_t f = nearestFluid(list, in.types, i);
+            if (f < 0 || system.unknownOf[f] < 0) {
+                continue;  // a dry wall: p = 0
+            }
+            const Vector away = in.positions[i] - in.positions[f];
+            system.partnerOf[i] = f;
+            system.wallJump[i] = in.velocities.empty()
+                                     ? in.rho * in.wallForce.dot(away)
+                                     : in.rho / in.deltaT * (in.velocities[f] - in.velocities[i]).dot(away);
         }
     }
+    // The column of neighbour j in a Laplacian row: its own, its partner's, or none (p = 0).
+    auto columnOf = [&](std::size_t j) {
+        return system.unknownOf[j] >= 0   ? system.unknownOf[j]
+               : system.partnerOf[j] >= 0 ? system.unknownOf[system.partnerOf[j]]
+                                          : std::int64_t{-1};
+    };
 
-    const std::size_t rows = system.particleOf.size();
     const scalar re = kernel.reLaplacian;
     const scalar laplacianFactor =
         2 * kernel.dimension / (kernel.n0Laplacian * kernel.lambdaLaplacian);
-    const scalar wallRowScale = 2 * kernel.dimension / kernel.lambdaLaplacian;
     const scalar sourceFactor =
         in.sourceRelaxation * in.rho / (kernel.n0 * in.deltaT * in.deltaT);
     const scalar compressibilityTerm = in.rho * in.compressibility / (in.deltaT * in.deltaT);
-    auto isNeumannRow = [&](std::size_t i) { return neumann && isWall(in.types[i]); };
 
-    // Pass 1: entries per row, so that rows can be filled in parallel.
+    // Pass 1: at most this many entries per row (walls sharing a partner merge in pass 2).
     std::vector<int> rowStart(rows + 1, 0);
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
     for (std::ptrdiff_t row = 0; row < static_cast<std::ptrdiff_t>(rows); ++row) {
         const std::size_t i = system.particleOf[row];
         int entries = 1;
-        if (isNeumannRow(i)) {
-            entries += system.unknownOf[partner[i]] >= 0;
-        } else {
-            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-                const auto j = list.indices[k];
-                entries += list.distances[k] < re && !ignored(in.types[j]) &&
-                           system.unknownOf[j] >= 0;
-            }
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const auto j = list.indices[k];
+            entries += list.distances[k] < re && !ignored(in.types[j]) && columnOf(j) >= 0;
         }
         rowStart[row + 1] = entries;
     }
     for (std::size_t row = 0; row < rows; ++row) {
         rowStart[row + 1] += rowStart[row];
     }
-
-    SparseMatrix& A = system.matrix;
-    A = SparseMatrix(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-    A.resizeNonZeros(rowStart[rows]);
-    std::copy(rowStart.begin(), rowStart.end(), A.outerIndexPtr());
-    int* columns = A.innerIndexPtr();
-    scalar* values = A.valuePtr();
+    std::vector<int> columns(static_cast<std::size_t>(rowStart[rows]));
+    std::vector<scalar> values(columns.size());
+    std::vector<int> used(rows);
     system.source.resize(static_cast<Eigen::Index>(rows));
 
-    // Pass 2: the entries, each row sorted by column as compressed storage expects.
+    // Pass 2: each row sorted by column, entries of one column summed.
 #pragma omp parallel if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
     {
         std::vector<std::pair<int, scalar>> entries;
@@ -129,50 +142,59 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
         for (std::ptrdiff_t row = 0; row < static_cast<std::ptrdiff_t>(rows); ++row) {
             const std::size_t i = system.particleOf[row];
             entries.clear();
-            scalar diagonal = 0;
-            scalar source = 0;
-            if (isNeumannRow(i)) {
-                const auto f = static_cast<std::size_t>(partner[i]);
-                diagonal = wallRowScale;
-                source = in.velocities.empty()
-                             ? wallRowScale * in.rho * in.wallForce.dot(in.positions[i] - in.positions[f])
-                             : wallRowScale * in.rho / in.deltaT *
-                                   (in.velocities[f] - in.velocities[i]).dot(in.positions[i] - in.positions[f]);
-                if (system.unknownOf[f] >= 0) {
-                    entries.emplace_back(static_cast<int>(system.unknownOf[f]), -wallRowScale);
+            scalar diagonal = -compressibilityTerm;
+            scalar source = sourceFactor * (kernel.n0 - in.numberDensity[i]);
+            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                const auto j = list.indices[k];
+                const scalar r = list.distances[k];
+                if (r >= re || ignored(in.types[j])) {
+                    continue;
                 }
-            } else {
-                for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-                    const auto j = list.indices[k];
-                    const scalar r = list.distances[k];
-                    if (r >= re || ignored(in.types[j])) {
-                        continue;
-                    }
-                    const scalar c = laplacianFactor * (re / r - 1);
-                    diagonal -= c;
-                    if (system.unknownOf[j] >= 0) {
-                        entries.emplace_back(static_cast<int>(system.unknownOf[j]), c);
-                    }
+                const scalar c = laplacianFactor * (re / r - 1);
+                diagonal -= c;
+                const std::int64_t column = columnOf(j);
+                if (column >= 0) {
+                    entries.emplace_back(static_cast<int>(column), c);
+                    source -= c * system.wallJump[j];  // zero unless j is a Neumann wall
                 }
-                diagonal -= compressibilityTerm;
-                source = sourceFactor * (kernel.n0 - in.numberDensity[i]);
-                if (!in.compensation.empty()) {
-                    source += in.compensation[i];
-                }
-                if (!in.velocityDivergence.empty()) {
-                    source += in.rho / in.deltaT * in.velocityDivergence[i];
-                }
+            }
+            if (!in.compensation.empty()) {
+                source += in.compensation[i];
+            }
+            if (!in.velocityDivergence.empty()) {
+                source += in.rho / in.deltaT * in.velocityDivergence[i];
             }
             entries.emplace_back(static_cast<int>(row), diagonal);
             std::sort(entries.begin(), entries.end());
             int at = rowStart[row];
-            for (const auto& [column, value] : entries) {
-                columns[at] = column;
-                values[at] = value;
+            for (std::size_t e = 0; e < entries.size(); ++e) {
+                if (e > 0 && entries[e].first == entries[e - 1].first) {
+                    values[at - 1] += entries[e].second;
+                    continue;
+                }
+                columns[at] = entries[e].first;
+                values[at] = entries[e].second;
                 ++at;
             }
+            used[row] = at - rowStart[row];
             system.source[row] = source;
         }
+    }
+
+    // The rows packed into compressed storage.
+    SparseMatrix& A = system.matrix;
+    A = SparseMatrix(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
+    int total = 0;
+    for (std::size_t row = 0; row < rows; ++row) {
+        total += used[row];
+    }
+    A.resizeNonZeros(total);
+    int* outer = A.outerIndexPtr();
+    outer[0] = 0;
+    for (std::size_t row = 0; row < rows; ++row) {
+        std::copy_n(columns.begin() + rowStart[row], used[row], A.innerIndexPtr() + outer[row]);
+        std::copy_n(values.begin() + rowStart[row], used[row], A.valuePtr() + outer[row]);
+        outer[row + 1] = outer[row] + used[row];
     }
 }
 

@@ -10,7 +10,7 @@
 //                       condition n.grad p = rho n.(f - a_wall):
 //                           p_w - p_f = rho (f - a_wall).(r_w - r_f)
 //                       (f: body force per unit mass; a_wall: the wall's acceleration of the
-//                       last step). Dummies take no part. The wall rows are not symmetric.
+//                       last step). Dummies take no part. The system is not symmetric.
 //       neumannLayers   the same rows for every wall layer, dummies included, which then
 //                       also take part in the Laplacian rows of the fluid.
 //                       A wall particle with no fluid neighbour, or whose nearest fluid
@@ -20,8 +20,12 @@
 //       dummyParticles  wall particles solve the Poisson equation like fluid particles
 //                       (and are tested for the free surface); dummies only count in the
 //                       number density. The matrix is symmetric.
-//     Wall rows are scaled by 2d/lambda, the size of a Laplacian row's diagonal, so all
-//     rows are of one magnitude.
+//     The Neumann wall pressures are not unknowns of the linear system: each is its fluid
+//     partner's plus a known jump, p_w = p_f + c_w, substituted into the fluid rows that
+//     see the wall (the Laplacian coefficient of p_w moves to p_f's column, a_iw c_w to the
+//     source). The solution is the same as with a row per wall; the system is smaller and
+//     BiCGSTAB needs about 15 % fewer iterations (docs/solver.md). scatter() writes the wall
+//     pressures from their partners.
 
 #include "core/Types.hpp"
 #include "mps/KernelConstants.hpp"
@@ -54,11 +58,16 @@ struct PressureEquationInput {
 struct PressureSystem {
     SparseMatrix matrix;
     DenseVector source;
-    std::vector<std::int64_t> unknownOf;   // per particle: row index, or -1 (p = 0)
+    std::vector<std::int64_t> unknownOf;   // per particle: row index, or -1 (not an unknown)
     std::vector<std::uint32_t> particleOf; // per row: the particle
+    std::vector<std::int64_t> partnerOf;   // per particle: a Neumann wall's partner, or -1
+    std::vector<scalar> wallJump;          // per particle: c_w of p_w = p_f + c_w
 
     std::size_t size() const { return particleOf.size(); }
-    // Initial guess from a pressure field; the solution back into it (p = 0 off the system).
+    // True where the pressure comes from the solve: an unknown or a Neumann wall of one.
+    bool solved(std::size_t i) const { return unknownOf[i] >= 0 || partnerOf[i] >= 0; }
+    // Initial guess from a pressure field; the solution back into it (Neumann walls from
+    // their partners, p = 0 elsewhere off the system).
     DenseVector gather(std::span<const scalar> p) const;
     void scatter(const DenseVector& x, std::span<scalar> p) const;
 };

@@ -82,18 +82,24 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     const Column column;
     const PressureSystem neumann = column.assemble(WallBoundary::neumann);
     const PressureSystem standard = column.assemble(WallBoundary::dummyParticles);
-    CHECK_FALSE(symmetric(neumann.matrix));
     CHECK(symmetric(standard.matrix));
 
-    // Neumann: one row per first-layer wall particle, none for dummies or the surface.
+    // Neumann: unknowns only for the fluid below the surface; every first-layer wall particle
+    // takes its pressure from its partner, dummies and the surface none.
     std::size_t walls = 0;
+    std::size_t interior = 0;
     for (std::size_t i = 0; i < column.x.size(); ++i) {
         if (column.types[i] == 2 || column.surface[i]) {
+            CHECK_FALSE(neumann.solved(i));
+        }
+        if (column.types[i] != 0) {
             CHECK(neumann.unknownOf[i] < 0);
         }
-        walls += column.types[i] == 1 && neumann.unknownOf[i] >= 0;
+        walls += column.types[i] == 1 && neumann.solved(i);
+        interior += column.types[i] == 0 && !column.surface[i];
     }
     CHECK(walls == 10);
+    CHECK(neumann.size() == interior);
 
     const DenseVector reference = solveWith("UMFPACK", neumann);
     for (const std::string solver : {"BiCGSTAB", "KLU"}) {
@@ -102,7 +108,7 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     const DenseVector lu = solveWith("UMFPACK", standard);
     CHECK((solveWith("CHOLMOD", standard) - lu).norm() < 1e-9 * lu.norm());
 
-    // A Neumann wall row says p_w - p_f = rho g l0 with f the fluid particle right above.
+    // A Neumann wall has p_w - p_f = rho g l0 with f the fluid particle right above.
     std::vector<scalar> p(column.x.size());
     neumann.scatter(reference, p);
     for (std::size_t i = 0; i < column.x.size(); ++i) {
@@ -170,11 +176,11 @@ TEST_CASE("with Neumann layers and the divergence source, water at rest is hydro
     std::vector<scalar> p(column.x.size());
     system.scatter(solveWith("UMFPACK", system), p);
     const scalar rhoG = column.rho * 9.81;
-    // Every wall layer within reach of the fluid has a row p_w - p_f = rho g (y_f - y_w),
+    // Every wall layer within reach of the fluid has p_w - p_f = rho g (y_f - y_w),
     // f the bottom fluid particle above it (the third layer is 3 l0 away: out of reach).
     std::size_t rows = 0;
     for (std::size_t i = 0; i < column.x.size(); ++i) {
-        if (column.types[i] != 0 && system.unknownOf[i] >= 0) {
+        if (column.types[i] != 0 && system.solved(i)) {
             ++rows;
             const std::size_t f = 30 + i % 10;
             CHECK(p[i] - p[f] == Approx(rhoG * (column.x[f].y() - column.x[i].y())));
