@@ -24,7 +24,7 @@
 //     partner's plus a known jump, p_w = p_f + c_w, substituted into the fluid rows that
 //     see the wall (the Laplacian coefficient of p_w moves to p_f's column, a_iw c_w to the
 //     source). The solution is the same as with a row per wall; the system is smaller and
-//     BiCGSTAB needs about 15 % fewer iterations (docs/solver.md). scatter() writes the wall
+//     BiCGSTAB needs about 8 % fewer iterations (docs/solver.md). scatter() writes the wall
 //     pressures from their partners.
 
 #include "core/Types.hpp"
