@@ -65,23 +65,19 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
     auto isWall = [&](label t) { return t == wall || (dummiesAreWalls && t == dummy); };
     auto ignored = [&](label t) { return t == dummy && !dummiesAreWalls; };
 
-    // Which particles carry an unknown pressure, and (Neumann) each wall's fluid partner
-    // and jump c_w. A wall is solved when its partner is.
-    const std::size_t rows = [&] {
-        system.unknownOf.assign(count, -1);
-        system.particleOf.clear();
-        for (std::size_t i = 0; i < count; ++i) {
-            const label type = in.types[i];
-            const bool solved = type == fluid ? !in.freeSurface[i]
-                                : !neumann && isWall(type) ? !in.freeSurface[i]
-                                                           : false;
-            if (solved) {
-                system.unknownOf[i] = static_cast<std::int64_t>(system.particleOf.size());
-                system.particleOf.push_back(static_cast<std::uint32_t>(i));
-            }
+    // The unknowns: fluid particles off the free surface, and with the standard treatment
+    // the wall particles off it too.
+    system.unknownOf.assign(count, -1);
+    system.particleOf.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+        const bool laplacianRow = in.types[i] == fluid || (!neumann && isWall(in.types[i]));
+        if (laplacianRow && !in.freeSurface[i]) {
+            system.unknownOf[i] = static_cast<std::int64_t>(system.particleOf.size());
+            system.particleOf.push_back(static_cast<std::uint32_t>(i));
         }
-        return system.particleOf.size();
-    }();
+    }
+    const std::size_t rows = system.particleOf.size();
+    // Neumann: each wall's fluid partner and jump c_w; a wall is solved when its partner is.
     system.partnerOf.assign(count, -1);
     system.wallJump.assign(count, 0);
     if (neumann) {
