@@ -23,7 +23,7 @@
 //     CellGrid grid;
 //     grid.build(positions, 2, l0, radius);
 //     for (std::size_t s = 0; s < grid.particleCount(); ++s)   // s: sorted index
-//         grid.forEachAbove(s, [&](std::size_t b) { ... pair (s, b) ... });
+//         grid.forEachRangeAbove(s, [&](std::size_t begin, std::size_t end) { ... pairs (s, b) ... });
 
 #include "core/Types.hpp"
 
@@ -72,31 +72,28 @@ public:
         return {countBefore(key + run.first), countBefore(key + run.last + 1)};
     }
 
-    // Calls visit(b) for every sorted particle b in the full stencil of the cell of sorted
-    // particle s, s itself included.
+    // Calls visit(begin, end) for every range of sorted particles in the full stencil of the
+    // cell of sorted particle s, s itself included.
     template <class Visit>
-    void forEachAround(std::size_t s, const Visit& visit) const
+    void forEachRangeAround(std::size_t s, const Visit& visit) const
     {
         for (const Run& run : full_) {
             const Range range = sortedRange(s, run);
-            for (std::size_t b = range.begin; b < range.end; ++b) {
-                visit(b);
-            }
+            visit(range.begin, range.end);
         }
     }
 
-    // Calls visit(b) for every sorted particle b > s in the upper stencil of the cell of s.
+    // Calls visit(begin, end) for every range of sorted particles b > s in the upper stencil
+    // of the cell of s.
     template <class Visit>
-    void forEachAbove(std::size_t s, const Visit& visit) const
+    void forEachRangeAbove(std::size_t s, const Visit& visit) const
     {
         for (std::size_t r = 0; r < upper_.size(); ++r) {
             Range range = sortedRange(s, upper_[r]);
             if (r == 0) {
                 range.begin = s + 1;  // the centre row from s on: pairs in a cell once
             }
-            for (std::size_t b = range.begin; b < range.end; ++b) {
-                visit(b);
-            }
+            visit(range.begin, range.end);
         }
     }
 

@@ -31,10 +31,12 @@ void CellLinkedSearch::search(std::span<const Vector> positions)
     const scalar radius2 = settings_.radius * settings_.radius;
     const scalar* x = sorted_.data();
     neighbourRows::buildOwnRows(list_, grid_.order(), [&](std::size_t s, auto&& emit) {
-        grid_.forEachAround(s, [&](std::size_t b) {
-            const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
-            if (r2 < radius2 && b != s) {
-                emit(b, r2);
+        grid_.forEachRangeAround(s, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t b = begin; b < end; ++b) {
+                const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
+                if (r2 < radius2 && b != s) {
+                    emit(b, r2);
+                }
             }
         });
     });

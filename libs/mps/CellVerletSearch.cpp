@@ -22,11 +22,9 @@ template <int Dim> void CellVerletSearch::findCandidatesIn(scalar cutoff)
     const scalar cutoff2 = cutoff * cutoff;
     const scalar* x = sorted_.data();
     candidateBuilder_.build(grid_.particleCount(), candidateOffsets_, candidates_,
-                            [&](std::size_t s, auto&& emit) {
-        grid_.forEachAround(s, [&](std::size_t b) {
-            if (neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b) < cutoff2 && b != s) {
-                emit(b);
-            }
+                            [&](std::size_t s, neighbourRows::PartnerBuffer<false>& buffer) {
+        grid_.forEachRangeAround(s, [&](std::size_t begin, std::size_t end) {
+            neighbourRows::appendCloser<Dim>(buffer, x, s, begin, end, cutoff2);
         });
     });
 }

@@ -10,7 +10,7 @@
 //                             a count pass, a prefix sum and a fill pass, in parallel over
 //                             particles with nothing shared (the search runs twice rather
 //                             than buffering what it finds)
-//       refineOwnRows         buildOwnRows from a full Verlet list
+//       refineOwnRows         the rows from a full Verlet list, each particle's own
 //       SymmetricRowBuilder   each pair is found once, from its lower sorted index, kept in
 //                             the thread's pair buffer and written to both rows. Threads own
 //                             contiguous ranges of sorted particles; the lower half of a row
@@ -31,7 +31,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <type_traits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -106,6 +105,49 @@ inline void prefixSum(std::vector<std::size_t>& offsets)
     }
 }
 
+// Partners found without a branch per test: every tested particle is written at the end
+// and only the closer ones advance it (about a third of the tests fail, unpredictably, so
+// a branch would mispredict often). KeepR2: the squared distances are kept beside them.
+template <bool KeepR2>
+struct PartnerBuffer {
+    std::vector<std::uint32_t> partners;
+    std::vector<scalar> r2;
+    std::size_t size = 0;
+
+    // Room for `more` entries beyond size.
+    void reserveMore(std::size_t more)
+    {
+        const std::size_t needed = size + more;
+        if (partners.size() < needed) {
+            partners.resize(2 * needed);
+            if constexpr (KeepR2) {
+                r2.resize(2 * needed);
+            }
+        }
+    }
+};
+
+// Appends the sorted particles b in [begin, end), other than s, closer to s than the cut-off.
+template <int Dim, bool KeepR2>
+void appendCloser(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std::size_t s, std::size_t begin,
+                  std::size_t end, scalar cutoff2)
+{
+    buffer.reserveMore(end - begin);
+    std::uint32_t* partners = buffer.partners.data();
+    scalar* r2s = buffer.r2.data();
+    const scalar* a = sorted + Dim * s;
+    std::size_t size = buffer.size;
+    for (std::size_t b = begin; b < end; ++b) {
+        const scalar r2 = distanceSquared<Dim>(a, sorted + Dim * b);
+        partners[size] = static_cast<std::uint32_t>(b);
+        if constexpr (KeepR2) {
+            r2s[size] = r2;
+        }
+        size += (r2 < cutoff2) & (b != s);
+    }
+    buffer.size = size;
+}
+
 template <class ForEach>
 void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, const ForEach& forEach)
 {
@@ -132,37 +174,74 @@ void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, con
 }
 
 // Rows of a full Verlet list (sorted indices, both directions) refined to the neighbour
-// list: each particle measures its own candidates, so rows are filled independently.
+// list: each particle measures its own candidates, so rows are filled independently. A
+// cheap count pass sizes the rows; the fill pass keeps each row's partners without a
+// branch per candidate (every candidate is written to a scratch row, only the closer ones
+// advance it: about a third fail, unpredictably) and then copies the row into place.
 template <int Dim>
 void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, const scalar* sorted,
                    std::span<const std::size_t> candidateOffsets,
                    std::span<const std::uint32_t> candidates, scalar radius2)
 {
-    buildOwnRows(list, order, [&](std::size_t s, auto&& emit) {
-        for (std::size_t k = candidateOffsets[s]; k < candidateOffsets[s + 1]; ++k) {
-            const std::size_t b = candidates[k];
-            const scalar r2 = distanceSquared<Dim>(sorted + Dim * s, sorted + Dim * b);
-            if (r2 < radius2) {
-                emit(b, r2);
+    const std::size_t n = order.size();
+    list.offsets.assign(n + 1, 0);
+    std::size_t* offsets = list.offsets.data();
+    const std::size_t* rowBegin = candidateOffsets.data();
+    const std::uint32_t* partners = candidates.data();
+#pragma omp parallel for schedule(static) if (n >= parallelMinimumParticles)
+    for (std::size_t s = 0; s < n; ++s) {
+        const scalar* a = sorted + Dim * s;
+        std::size_t count = 0;
+        for (std::size_t k = rowBegin[s]; k < rowBegin[s + 1]; ++k) {
+            count += distanceSquared<Dim>(a, sorted + Dim * partners[k]) < radius2;
+        }
+        offsets[order[s] + 1] = count;
+    }
+    prefixSum(list.offsets);
+    list.indices.resize(offsets[n]);
+    list.distances.resize(offsets[n]);
+    std::uint32_t* indices = list.indices.data();
+    scalar* distances = list.distances.data();
+#pragma omp parallel if (n >= parallelMinimumParticles)
+    {
+        PartnerBuffer<true> row;
+#pragma omp for schedule(static)
+        for (std::size_t s = 0; s < n; ++s) {
+            const std::size_t length = rowBegin[s + 1] - rowBegin[s];
+            row.size = 0;
+            row.reserveMore(length);
+            std::uint32_t* kept = row.partners.data();
+            scalar* keptR2 = row.r2.data();
+            const scalar* a = sorted + Dim * s;
+            const std::uint32_t* candidate = partners + rowBegin[s];
+            std::size_t count = 0;
+            for (std::size_t k = 0; k < length; ++k) {
+                const scalar r2 = distanceSquared<Dim>(a, sorted + Dim * candidate[k]);
+                kept[count] = candidate[k];
+                keptR2[count] = r2;
+                count += r2 < radius2;
+            }
+            const std::size_t place = offsets[order[s]];
+            for (std::size_t k = 0; k < count; ++k) {
+                indices[place + k] = order[kept[k]];
+                distances[place + k] = std::sqrt(keptR2[k]);
             }
         }
-    });
+    }
 }
 
-// What a Verlet list stores beside each partner: nothing.
-struct NoValue {};
-
-// Value: what each entry carries beside its partner (a distance, or NoValue), kept in the
-// pair buffers only when it is not empty.
-template <class Value>
+// KeepR2: whether the rows carry a value computed from each pair's r2 (a distance), kept in
+// the pair buffers only then.
+template <bool KeepR2>
 class SymmetricRowBuilder {
 public:
-    // Assembles rows from pairs found once. forEachUpper(s, emit) calls emit(b, r2) for
-    // partners b > s only, all below reachEnd(s) (non-decreasing in s); rowOf(s) is the row
-    // of sorted particle s; resize(total) sizes the output; write(place, partner, value)
-    // stores one entry, value = valueOf(r2) computed once per pair.
-    template <class ForEachUpper, class ReachEnd, class RowOf, class Resize, class ValueOf, class Write>
-    void build(std::size_t n, std::vector<std::size_t>& offsets, const ForEachUpper& forEachUpper,
+    // Assembles rows from pairs found once. appendUpper(s, buffer) appends to buffer the
+    // partners b > s of sorted particle s only (appendCloser), all below reachEnd(s)
+    // (non-decreasing in s); rowOf(s) is the row of sorted particle s; resize(total) sizes
+    // the output; write(place, partner, value) stores one entry, value = valueOf(r2)
+    // computed once per pair (with KeepR2; otherwise value is 0).
+    template <class AppendUpper, class ReachEnd, class RowOf, class Resize, class ValueOf, class Write>
+    void build(std::size_t n, std::vector<std::size_t>& offsets, const AppendUpper& appendUpper,
                const ReachEnd& reachEnd, const RowOf& rowOf, const Resize& resize,
                const ValueOf& valueOf, const Write& write)
     {
@@ -181,20 +260,17 @@ public:
             own.begin = begin;
             own.end = end > begin ? std::max(end, reachEnd(end - 1)) : begin;
             own.lower.assign(own.end - own.begin, 0);
-            own.partners.clear();
-            own.values.clear();
+            own.pairs.size = 0;
 
             // Find the pairs once, keep them, and count the entries of both rows.
             for (std::size_t s = begin; s < end; ++s) {
-                const std::size_t before = own.partners.size();
-                forEachUpper(s, [&](std::size_t b, scalar r2) {
-                    own.partners.push_back(static_cast<std::uint32_t>(b));
-                    if constexpr (!std::is_empty_v<Value>) {
-                        own.values.push_back(valueOf(r2));
-                    }
-                    ++own.lower[b - own.begin];
-                });
-                upperCount_[s] = static_cast<std::uint32_t>(own.partners.size() - before);
+                const std::size_t before = own.pairs.size;
+                appendUpper(s, own.pairs);
+                const std::uint32_t* partners = own.pairs.partners.data();
+                for (std::size_t k = before; k < own.pairs.size; ++k) {
+                    ++own.lower[partners[k] - own.begin];
+                }
+                upperCount_[s] = static_cast<std::uint32_t>(own.pairs.size - before);
             }
 #pragma omp barrier
             for (std::size_t s = begin; s < end; ++s) {
@@ -227,17 +303,20 @@ public:
                 upperCursor_[s] = place;
             }
 #pragma omp barrier
+            const std::uint32_t* partners = own.pairs.partners.data();
+            const scalar* r2s = own.pairs.r2.data();
+            std::size_t* lower = own.lower.data();
             std::size_t k = 0;
             for (std::size_t s = begin; s < end; ++s) {
                 std::size_t above = upperCursor_[s];
                 for (const std::size_t kEnd = k + upperCount_[s]; k < kEnd; ++k) {
-                    const std::uint32_t b = own.partners[k];
-                    Value value{};
-                    if constexpr (!std::is_empty_v<Value>) {
-                        value = own.values[k];
+                    const std::uint32_t b = partners[k];
+                    scalar value = 0;
+                    if constexpr (KeepR2) {
+                        value = valueOf(r2s[k]);
                     }
                     write(above++, b, value);
-                    write(own.lower[b - own.begin]++, s, value);
+                    write(lower[b - own.begin]++, s, value);
                 }
             }
         }
@@ -249,9 +328,8 @@ private:
         std::size_t end = 0;
         // Counts of lower partners per sorted particle, then the fill cursors.
         std::vector<std::size_t> lower;
-        // The pairs this thread found (upper partners, in the order found) and their values.
-        std::vector<std::uint32_t> partners;
-        std::vector<Value> values;
+        // The pairs this thread found: upper partners in the order found.
+        PartnerBuffer<KeepR2> pairs;
         bool contains(std::size_t s) const { return s >= begin && s < end; }
     };
     std::vector<std::uint32_t> upperCount_;
@@ -260,44 +338,53 @@ private:
 };
 
 // The neighbour list from pairs found once, rows in the caller's particle order.
-template <class ForEachUpper, class ReachEnd>
-void buildSymmetricList(SymmetricRowBuilder<scalar>& builder, NeighbourList& list,
-                        std::span<const std::uint32_t> order, const ForEachUpper& forEachUpper,
+template <class AppendUpper, class ReachEnd>
+void buildSymmetricList(SymmetricRowBuilder<true>& builder, NeighbourList& list,
+                        std::span<const std::uint32_t> order, const AppendUpper& appendUpper,
                         const ReachEnd& reachEnd)
 {
+    std::uint32_t* indices = nullptr;
+    scalar* distances = nullptr;
     builder.build(
-        order.size(), list.offsets, forEachUpper, reachEnd, [&](std::size_t s) { return order[s]; },
+        order.size(), list.offsets, appendUpper, reachEnd, [&](std::size_t s) { return order[s]; },
         [&](std::size_t total) {
             list.indices.resize(total);
             list.distances.resize(total);
+            indices = list.indices.data();
+            distances = list.distances.data();
         },
         [](scalar r2) { return std::sqrt(r2); },
         [&](std::size_t place, std::size_t partner, scalar r) {
-            list.indices[place] = order[partner];
-            list.distances[place] = r;
+            indices[place] = order[partner];
+            distances[place] = r;
         });
 }
 
 // A full Verlet list (rows and entries in sorted indices) from pairs found once.
-template <class ForEachUpper, class ReachEnd>
-void buildSymmetricCandidates(SymmetricRowBuilder<NoValue>& builder, std::size_t n,
+template <class AppendUpper, class ReachEnd>
+void buildSymmetricCandidates(SymmetricRowBuilder<false>& builder, std::size_t n,
                               std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& candidates,
-                              const ForEachUpper& forEachUpper, const ReachEnd& reachEnd)
+                              const AppendUpper& appendUpper, const ReachEnd& reachEnd)
 {
+    std::uint32_t* entries = nullptr;
     builder.build(
-        n, offsets, forEachUpper, reachEnd, [](std::size_t s) { return s; },
-        [&](std::size_t total) { candidates.resize(total); }, [](scalar) { return NoValue{}; },
-        [&](std::size_t place, std::size_t partner, NoValue) {
-            candidates[place] = static_cast<std::uint32_t>(partner);
+        n, offsets, appendUpper, reachEnd, [](std::size_t s) { return s; },
+        [&](std::size_t total) {
+            candidates.resize(total);
+            entries = candidates.data();
+        },
+        [](scalar) { return scalar(0); },
+        [&](std::size_t place, std::size_t partner, scalar) {
+            entries[place] = static_cast<std::uint32_t>(partner);
         });
 }
 
 class CandidateRowBuilder {
 public:
-    // forEach(s, emit) calls emit(b) for every candidate b of sorted particle s.
-    template <class ForEach>
+    // append(s, buffer) appends every candidate of sorted particle s to buffer (appendCloser).
+    template <class Append>
     void build(std::size_t n, std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& entries,
-               const ForEach& forEach)
+               const Append& append)
     {
         offsets.assign(n + 1, 0);
         buffers_.resize(static_cast<std::size_t>(maxThreadCount()));
@@ -307,12 +394,12 @@ public:
             const auto thread = static_cast<std::size_t>(threadIndex());
             const std::size_t begin = n * thread / threads;
             const std::size_t end = n * (thread + 1) / threads;
-            std::vector<std::uint32_t>& buffer = buffers_[thread];
-            buffer.clear();
+            PartnerBuffer<false>& buffer = buffers_[thread];
+            buffer.size = 0;
             for (std::size_t s = begin; s < end; ++s) {
-                const std::size_t before = buffer.size();
-                forEach(s, [&](std::size_t b) { buffer.push_back(static_cast<std::uint32_t>(b)); });
-                offsets[s + 1] = buffer.size() - before;
+                const std::size_t before = buffer.size;
+                append(s, buffer);
+                offsets[s + 1] = buffer.size - before;
             }
 #pragma omp barrier
 #pragma omp single
@@ -320,12 +407,13 @@ public:
                 prefixSum(offsets);
                 entries.resize(offsets[n]);
             }
-            std::copy(buffer.begin(), buffer.end(), entries.begin() + static_cast<std::ptrdiff_t>(offsets[begin]));
+            std::copy_n(buffer.partners.begin(), buffer.size,
+                        entries.begin() + static_cast<std::ptrdiff_t>(offsets[begin]));
         }
     }
 
 private:
-    std::vector<std::vector<std::uint32_t>> buffers_;
+    std::vector<PartnerBuffer<false>> buffers_;
 };
 
 } // namespace mps::neighbourRows

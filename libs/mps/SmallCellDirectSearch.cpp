@@ -36,12 +36,9 @@ void SmallCellDirectSearch::search(std::span<const Vector> positions)
     const scalar* x = sorted_.data();
     neighbourRows::buildSymmetricList(
         rowBuilder_, list_, grid_.order(),
-        [&](std::size_t s, auto&& emit) {
-            grid_.forEachAbove(s, [&](std::size_t b) {
-                const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
-                if (r2 < radius2) {
-                    emit(b, r2);
-                }
+        [&](std::size_t s, auto& buffer) {
+            grid_.forEachRangeAbove(s, [&](std::size_t begin, std::size_t end) {
+                neighbourRows::appendCloser<Dim>(buffer, x, s, begin, end, radius2);
             });
         },
         [&](std::size_t s) { return grid_.reachEnd(s); });

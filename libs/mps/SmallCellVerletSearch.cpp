@@ -23,12 +23,9 @@ template <int Dim> void SmallCellVerletSearch::findCandidatesIn(scalar cutoff)
     const scalar* x = sorted_.data();
     neighbourRows::buildSymmetricCandidates(
         candidateBuilder_, grid_.particleCount(), candidateOffsets_, candidates_,
-        [&](std::size_t s, auto&& emit) {
-            grid_.forEachAbove(s, [&](std::size_t b) {
-                const scalar r2 = neighbourRows::distanceSquared<Dim>(x + Dim * s, x + Dim * b);
-                if (r2 < cutoff2) {
-                    emit(b, r2);
-                }
+        [&](std::size_t s, auto& buffer) {
+            grid_.forEachRangeAbove(s, [&](std::size_t begin, std::size_t end) {
+                neighbourRows::appendCloser<Dim>(buffer, x, s, begin, end, cutoff2);
             });
         },
         [&](std::size_t s) { return grid_.reachEnd(s); });

@@ -29,7 +29,7 @@ private:
     void findCandidates(scalar cutoff) override;
     template <int Dim> void findCandidatesIn(scalar cutoff);
 
-    neighbourRows::SymmetricRowBuilder<neighbourRows::NoValue> candidateBuilder_;
+    neighbourRows::SymmetricRowBuilder<false> candidateBuilder_;
 };
 
 } // namespace mps
