@@ -17,6 +17,16 @@ void CellVerletSearch::findCandidates(scalar cutoff)
     }
 }
 
+void CellVerletSearch::refineCandidates()
+{
+    const scalar radius2 = settings_.radius * settings_.radius;
+    if (settings_.dimension == 2) {
+        neighbourRows::refineOwnRows<2>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_, radius2);
+    } else {
+        neighbourRows::refineOwnRows<3>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_, radius2);
+    }
+}
+
 template <int Dim> void CellVerletSearch::findCandidatesIn(scalar cutoff)
 {
     const scalar cutoff2 = cutoff * cutoff;

@@ -21,6 +21,7 @@ public:
 
 private:
     void findCandidates(scalar cutoff) override;
+    void refineCandidates() override;
     template <int Dim> void findCandidatesIn(scalar cutoff);
 
     neighbourRows::CandidateRowBuilder candidateBuilder_;

@@ -18,10 +18,12 @@
 //                             sorted indices the thread's stencils reach, so the fill pass
 //                             writes to disjoint places. Rows are: partners below in
 //                             ascending sorted order, then partners above in search order,
-//                             whatever the thread count. buildSymmetricList makes the
-//                             neighbour list with it, buildSymmetricCandidates a Verlet list.
-//       CandidateRowBuilder   rows in sorted order (a Verlet list), appended by each thread to
-//                             its own buffer in one pass and then concatenated
+//                             whatever the thread count. It builds the neighbour list
+//                             from cells (smallCellDirect) or from a half Verlet list
+//                             (smallCellVerlet).
+//       CandidateRowBuilder   rows in sorted order (a Verlet list, full or half), appended by
+//                             each thread to its own buffer in one pass and then concatenated
+//     The searches test candidates without a branch (PartnerBuffer, appendCloser).
 
 #include "core/Types.hpp"
 #include "mps/NeighbourList.hpp"
@@ -127,17 +129,19 @@ struct PartnerBuffer {
     }
 };
 
-// Appends the sorted particles b in [begin, end), other than s, closer to s than the cut-off.
-template <int Dim, bool KeepR2>
-void appendCloser(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std::size_t s, std::size_t begin,
-                  std::size_t end, scalar cutoff2)
+// Appends the sorted particles partnerOf(k), k < count, other than s, that are closer to s
+// than the cut-off.
+template <int Dim, bool KeepR2, class PartnerOf>
+void appendCloserOf(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std::size_t s, std::size_t count,
+                    const PartnerOf& partnerOf, scalar cutoff2)
 {
-    buffer.reserveMore(end - begin);
+    buffer.reserveMore(count);
     std::uint32_t* partners = buffer.partners.data();
     scalar* r2s = buffer.r2.data();
     const scalar* a = sorted + Dim * s;
     std::size_t size = buffer.size;
-    for (std::size_t b = begin; b < end; ++b) {
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t b = partnerOf(k);
         const scalar r2 = distanceSquared<Dim>(a, sorted + Dim * b);
         partners[size] = static_cast<std::uint32_t>(b);
         if constexpr (KeepR2) {
@@ -146,6 +150,22 @@ void appendCloser(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std::size
         size += (r2 < cutoff2) & (b != s);
     }
     buffer.size = size;
+}
+
+// ... among the consecutive sorted particles [begin, end) (a stencil run).
+template <int Dim, bool KeepR2>
+void appendCloser(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std::size_t s, std::size_t begin,
+                  std::size_t end, scalar cutoff2)
+{
+    appendCloserOf<Dim>(buffer, sorted, s, end - begin, [begin](std::size_t k) { return begin + k; }, cutoff2);
+}
+
+// ... among the candidates row[0 .. length) (a row of a Verlet list).
+template <int Dim, bool KeepR2>
+void appendCloserAmong(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std::size_t s,
+                       const std::uint32_t* row, std::size_t length, scalar cutoff2)
+{
+    appendCloserOf<Dim>(buffer, sorted, s, length, [row](std::size_t k) { return row[k]; }, cutoff2);
 }
 
 template <class ForEach>
@@ -207,20 +227,11 @@ void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, co
         PartnerBuffer<true> row;
 #pragma omp for schedule(static)
         for (std::size_t s = 0; s < n; ++s) {
-            const std::size_t length = rowBegin[s + 1] - rowBegin[s];
             row.size = 0;
-            row.reserveMore(length);
-            std::uint32_t* kept = row.partners.data();
-            scalar* keptR2 = row.r2.data();
-            const scalar* a = sorted + Dim * s;
-            const std::uint32_t* candidate = partners + rowBegin[s];
-            std::size_t count = 0;
-            for (std::size_t k = 0; k < length; ++k) {
-                const scalar r2 = distanceSquared<Dim>(a, sorted + Dim * candidate[k]);
-                kept[count] = candidate[k];
-                keptR2[count] = r2;
-                count += r2 < radius2;
-            }
+            appendCloserAmong<Dim>(row, sorted, s, partners + rowBegin[s], rowBegin[s + 1] - rowBegin[s], radius2);
+            const std::uint32_t* kept = row.partners.data();
+            const scalar* keptR2 = row.r2.data();
+            const std::size_t count = row.size;
             const std::size_t place = offsets[order[s]];
             for (std::size_t k = 0; k < count; ++k) {
                 indices[place + k] = order[kept[k]];
@@ -230,21 +241,18 @@ void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, co
     }
 }
 
-// KeepR2: whether the rows carry a value computed from each pair's r2 (a distance), kept in
-// the pair buffers only then.
-template <bool KeepR2>
 class SymmetricRowBuilder {
 public:
-    // Assembles rows from pairs found once. appendUpper(s, buffer) appends to buffer the
-    // partners b > s of sorted particle s only (appendCloser), all below reachEnd(s)
-    // (non-decreasing in s); rowOf(s) is the row of sorted particle s; resize(total) sizes
-    // the output; write(place, partner, value) stores one entry, value = valueOf(r2)
-    // computed once per pair (with KeepR2; otherwise value is 0).
-    template <class AppendUpper, class ReachEnd, class RowOf, class Resize, class ValueOf, class Write>
-    void build(std::size_t n, std::vector<std::size_t>& offsets, const AppendUpper& appendUpper,
-               const ReachEnd& reachEnd, const RowOf& rowOf, const Resize& resize,
-               const ValueOf& valueOf, const Write& write)
+    // The neighbour list, rows in the caller's particle order (order[s] for sorted s), from
+    // pairs found once: appendUpper(s, buffer) appends the partners b > s of sorted particle
+    // s only (appendCloser, appendCloserAmong), all below reachEnd(s), which does not
+    // decrease with s. The distance of a pair is computed once and written to both rows.
+    template <class AppendUpper, class ReachEnd>
+    void build(NeighbourList& list, std::span<const std::uint32_t> order, const AppendUpper& appendUpper,
+               const ReachEnd& reachEnd)
     {
+        const std::size_t n = order.size();
+        std::vector<std::size_t>& offsets = list.offsets;
         offsets.assign(n + 1, 0);
         upperCount_.resize(n);
         upperCursor_.resize(n);
@@ -267,8 +275,9 @@ public:
                 const std::size_t before = own.pairs.size;
                 appendUpper(s, own.pairs);
                 const std::uint32_t* partners = own.pairs.partners.data();
+                std::size_t* lower = own.lower.data();
                 for (std::size_t k = before; k < own.pairs.size; ++k) {
-                    ++own.lower[partners[k] - own.begin];
+                    ++lower[partners[k] - begin];
                 }
                 upperCount_[s] = static_cast<std::uint32_t>(own.pairs.size - before);
             }
@@ -280,18 +289,19 @@ public:
                         count += windows_[t].lower[s - windows_[t].begin];
                     }
                 }
-                offsets[rowOf(s) + 1] = count;
+                offsets[order[s] + 1] = count;
             }
 #pragma omp barrier
 #pragma omp single
             {
                 prefixSum(offsets);
-                resize(offsets[n]);
+                list.indices.resize(offsets[n]);
+                list.distances.resize(offsets[n]);
             }
             // Each thread's lower entries of row s follow those of the threads before it;
             // the counts become fill cursors.
             for (std::size_t s = begin; s < end; ++s) {
-                std::size_t place = offsets[rowOf(s)];
+                std::size_t place = offsets[order[s]];
                 for (std::size_t t = 0; t < threads; ++t) {
                     Window& window = windows_[t];
                     if (window.contains(s)) {
@@ -306,17 +316,21 @@ public:
             const std::uint32_t* partners = own.pairs.partners.data();
             const scalar* r2s = own.pairs.r2.data();
             std::size_t* lower = own.lower.data();
+            std::uint32_t* indices = list.indices.data();
+            scalar* distances = list.distances.data();
             std::size_t k = 0;
             for (std::size_t s = begin; s < end; ++s) {
+                const std::uint32_t row = order[s];
                 std::size_t above = upperCursor_[s];
                 for (const std::size_t kEnd = k + upperCount_[s]; k < kEnd; ++k) {
                     const std::uint32_t b = partners[k];
-                    scalar value = 0;
-                    if constexpr (KeepR2) {
-                        value = valueOf(r2s[k]);
-                    }
-                    write(above++, b, value);
-                    write(lower[b - own.begin]++, s, value);
+                    const scalar r = std::sqrt(r2s[k]);
+                    indices[above] = order[b];
+                    distances[above] = r;
+                    ++above;
+                    const std::size_t below = lower[b - begin]++;
+                    indices[below] = row;
+                    distances[below] = r;
                 }
             }
         }
@@ -328,56 +342,14 @@ private:
         std::size_t end = 0;
         // Counts of lower partners per sorted particle, then the fill cursors.
         std::vector<std::size_t> lower;
-        // The pairs this thread found: upper partners in the order found.
-        PartnerBuffer<KeepR2> pairs;
+        // The pairs this thread found: upper partners in the order found, with their r2.
+        PartnerBuffer<true> pairs;
         bool contains(std::size_t s) const { return s >= begin && s < end; }
     };
     std::vector<std::uint32_t> upperCount_;
     std::vector<std::size_t> upperCursor_;
     std::vector<Window> windows_;
 };
-
-// The neighbour list from pairs found once, rows in the caller's particle order.
-template <class AppendUpper, class ReachEnd>
-void buildSymmetricList(SymmetricRowBuilder<true>& builder, NeighbourList& list,
-                        std::span<const std::uint32_t> order, const AppendUpper& appendUpper,
-                        const ReachEnd& reachEnd)
-{
-    std::uint32_t* indices = nullptr;
-    scalar* distances = nullptr;
-    builder.build(
-        order.size(), list.offsets, appendUpper, reachEnd, [&](std::size_t s) { return order[s]; },
-        [&](std::size_t total) {
-            list.indices.resize(total);
-            list.distances.resize(total);
-            indices = list.indices.data();
-            distances = list.distances.data();
-        },
-        [](scalar r2) { return std::sqrt(r2); },
-        [&](std::size_t place, std::size_t partner, scalar r) {
-            indices[place] = order[partner];
-            distances[place] = r;
-        });
-}
-
-// A full Verlet list (rows and entries in sorted indices) from pairs found once.
-template <class AppendUpper, class ReachEnd>
-void buildSymmetricCandidates(SymmetricRowBuilder<false>& builder, std::size_t n,
-                              std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& candidates,
-                              const AppendUpper& appendUpper, const ReachEnd& reachEnd)
-{
-    std::uint32_t* entries = nullptr;
-    builder.build(
-        n, offsets, appendUpper, reachEnd, [](std::size_t s) { return s; },
-        [&](std::size_t total) {
-            candidates.resize(total);
-            entries = candidates.data();
-        },
-        [](scalar) { return scalar(0); },
-        [&](std::size_t place, std::size_t partner, scalar) {
-            entries[place] = static_cast<std::uint32_t>(partner);
-        });
-}
 
 class CandidateRowBuilder {
 public:

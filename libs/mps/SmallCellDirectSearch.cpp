@@ -34,9 +34,9 @@ void SmallCellDirectSearch::search(std::span<const Vector> positions)
     NeighbourSearchTimer timer(statistics_.listBuild);
     const scalar radius2 = settings_.radius * settings_.radius;
     const scalar* x = sorted_.data();
-    neighbourRows::buildSymmetricList(
-        rowBuilder_, list_, grid_.order(),
-        [&](std::size_t s, auto& buffer) {
+    rowBuilder_.build(
+        list_, grid_.order(),
+        [&](std::size_t s, neighbourRows::PartnerBuffer<true>& buffer) {
             grid_.forEachRangeAbove(s, [&](std::size_t begin, std::size_t end) {
                 neighbourRows::appendCloser<Dim>(buffer, x, s, begin, end, radius2);
             });

@@ -29,7 +29,7 @@ private:
 
     CellGrid grid_;
     std::vector<scalar> sorted_;  // positions in cell order
-    neighbourRows::SymmetricRowBuilder<true> rowBuilder_;
+    neighbourRows::SymmetricRowBuilder rowBuilder_;
 };
 
 } // namespace mps

@@ -22,11 +22,9 @@ void VerletListSearch::update(std::span<const Vector> positions)
     if (rebuild) {
         buildCandidates(positions);
     }
-    if (settings_.dimension == 2) {
-        refine<2>(positions);
-    } else {
-        refine<3>(positions);
-    }
+    NeighbourSearchTimer timer(statistics_.listBuild);
+    gatherPositions(positions);
+    refineCandidates();
 }
 
 std::vector<std::size_t> VerletListSearch::cellOrder(std::span<const Vector> positions) const
@@ -40,23 +38,20 @@ void VerletListSearch::buildCandidates(std::span<const Vector> positions)
     {
         NeighbourSearchTimer timer(statistics_.cellBuild);
         grid_.build(positions, settings_.dimension, cellSide_, cutoff);
-        if (settings_.dimension == 2) {
-            neighbourRows::gatherSorted<2>(positions, grid_.order(), sorted_);
-        } else {
-            neighbourRows::gatherSorted<3>(positions, grid_.order(), sorted_);
-        }
+        gatherPositions(positions);
     }
     NeighbourSearchTimer timer(statistics_.verletBuild);
     findCandidates(cutoff);
     skin_.reset(positions);
 }
 
-template <int Dim> void VerletListSearch::refine(std::span<const Vector> positions)
+void VerletListSearch::gatherPositions(std::span<const Vector> positions)
 {
-    NeighbourSearchTimer timer(statistics_.listBuild);
-    neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
-    neighbourRows::refineOwnRows<Dim>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_,
-                                      settings_.radius * settings_.radius);
+    if (settings_.dimension == 2) {
+        neighbourRows::gatherSorted<2>(positions, grid_.order(), sorted_);
+    } else {
+        neighbourRows::gatherSorted<3>(positions, grid_.order(), sorted_);
+    }
 }
 
 } // namespace mps
