@@ -183,7 +183,12 @@ public:
         }
         positions_ = permuted(positions_, order);
         velocity_ = permuted(velocity_, order);
-        search_->update(positions_);  // the first build (and allocations) is not timed
+        // Not timed: the first build with its allocations, and the first motion, which
+        // moves the lattice's many pairs at exactly the radius inside it, so that the
+        // lists grow (and reallocate) once here rather than in a timed update.
+        search_->update(positions_);
+        move();
+        search_->update(positions_);
     }
 
     // Two updates, before and after the prediction, half the motion after each.
@@ -196,9 +201,7 @@ public:
             cell_.see(before.cellBuild, after.cellBuild);
             verlet_.see(before.verletBuild, after.verletBuild);
             list_.see(before.listBuild, after.listBuild);
-            for (std::size_t i = 0; i < positions_.size(); ++i) {
-                positions_[i] += 0.5 * velocity_[i];
-            }
+            move();
         }
         ++steps_;
     }
@@ -218,6 +221,14 @@ public:
     }
 
 private:
+    // Half a step of the motion.
+    void move()
+    {
+        for (std::size_t i = 0; i < positions_.size(); ++i) {
+            positions_[i] += 0.5 * velocity_[i];
+        }
+    }
+
     std::unique_ptr<mps::NeighbourSearch> search_;
     std::vector<Vector> positions_;
     std::vector<Vector> velocity_;
