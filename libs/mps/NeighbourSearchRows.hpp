@@ -38,6 +38,9 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace mps::neighbourRows {
 
@@ -168,6 +171,22 @@ void appendCloserAmong(PartnerBuffer<KeepR2>& buffer, const scalar* sorted, std:
     appendCloserOf<Dim>(buffer, sorted, s, length, [row](std::size_t k) { return row[k]; }, cutoff2);
 }
 
+// out[k] = sqrt(in[k]), two at a time where SSE2 is there: the compiler does not vectorise
+// std::sqrt, which may set errno. Square roots are correctly rounded, so the result is the
+// same bit for bit either way.
+inline void squareRoots(const scalar* in, scalar* out, std::size_t count)
+{
+    std::size_t k = 0;
+#ifdef __SSE2__
+    for (; k + 2 <= count; k += 2) {
+        _mm_storeu_pd(out + k, _mm_sqrt_pd(_mm_loadu_pd(in + k)));
+    }
+#endif
+    for (; k < count; ++k) {
+        out[k] = std::sqrt(in[k]);
+    }
+}
+
 template <class ForEach>
 void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, const ForEach& forEach)
 {
@@ -235,8 +254,8 @@ void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, co
             const std::size_t place = offsets[order[s]];
             for (std::size_t k = 0; k < count; ++k) {
                 indices[place + k] = order[kept[k]];
-                distances[place + k] = std::sqrt(keptR2[k]);
             }
+            squareRoots(keptR2, distances + place, count);
         }
     }
 }
