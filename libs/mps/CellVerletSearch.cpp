@@ -17,21 +17,11 @@ void CellVerletSearch::findCandidates(scalar cutoff)
     }
 }
 
-void CellVerletSearch::refineCandidates()
-{
-    const scalar radius2 = settings_.radius * settings_.radius;
-    if (settings_.dimension == 2) {
-        neighbourRows::refineOwnRows<2>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_, radius2);
-    } else {
-        neighbourRows::refineOwnRows<3>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_, radius2);
-    }
-}
-
 template <int Dim> void CellVerletSearch::findCandidatesIn(scalar cutoff)
 {
     const scalar cutoff2 = cutoff * cutoff;
     const scalar* x = sorted_.data();
-    candidateBuilder_.build(grid_.particleCount(), candidateOffsets_, candidates_,
+    candidateBuilder_.build(grid_.particleCount(), candidates_,
                             [&](std::size_t s, neighbourRows::PartnerBuffer<false>& buffer) {
         grid_.forEachRangeAround(s, [&](std::size_t begin, std::size_t end) {
             neighbourRows::appendCloser<Dim>(buffer, x, s, begin, end, cutoff2);

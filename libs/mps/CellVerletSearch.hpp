@@ -21,7 +21,6 @@ public:
 
 private:
     void findCandidates(scalar cutoff) override;
-    void refineCandidates() override;
     template <int Dim> void findCandidatesIn(scalar cutoff);
 
     neighbourRows::CandidateRowBuilder candidateBuilder_;

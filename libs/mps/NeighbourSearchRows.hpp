@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #ifdef _OPENMP
@@ -212,6 +213,12 @@ void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, con
     }
 }
 
+// Rows of sorted indices, both directions: a Verlet list.
+struct CandidateRows {
+    std::vector<std::size_t> offsets;
+    std::vector<std::uint32_t> entries;
+};
+
 // Rows of a full Verlet list (sorted indices, both directions) refined to the neighbour
 // list: each particle measures its own candidates, so rows are filled independently. A
 // cheap count pass sizes the rows; the fill pass keeps each row's partners without a
@@ -219,59 +226,74 @@ void buildOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, con
 // advance it: about a third fail, unpredictably) and then copies the row into place.
 template <int Dim>
 void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, const scalar* sorted,
-                   std::span<const std::size_t> candidateOffsets,
-                   std::span<const std::uint32_t> candidates, scalar radius2)
+                   const CandidateRows& candidates, scalar radius2, std::vector<PartnerBuffer<true>>& buffers)
 {
     const std::size_t n = order.size();
     list.offsets.assign(n + 1, 0);
     std::size_t* offsets = list.offsets.data();
-    const std::size_t* rowBegin = candidateOffsets.data();
-    const std::uint32_t* partners = candidates.data();
-#pragma omp parallel for schedule(static) if (n >= parallelMinimumParticles)
-    for (std::size_t s = 0; s < n; ++s) {
-        const scalar* a = sorted + Dim * s;
-        std::size_t count = 0;
-        for (std::size_t k = rowBegin[s]; k < rowBegin[s + 1]; ++k) {
-            count += distanceSquared<Dim>(a, sorted + Dim * partners[k]) < radius2;
-        }
-        offsets[order[s] + 1] = count;
-    }
-    prefixSum(list.offsets);
-    list.indices.resize(offsets[n]);
-    list.distances.resize(offsets[n]);
-    std::uint32_t* indices = list.indices.data();
-    scalar* distances = list.distances.data();
+    const std::size_t* rowBegin = candidates.offsets.data();
+    const std::uint32_t* partners = candidates.entries.data();
+    buffers.resize(static_cast<std::size_t>(maxThreadCount()));
 #pragma omp parallel if (n >= parallelMinimumParticles)
     {
-        PartnerBuffer<true> row;
-#pragma omp for schedule(static)
-        for (std::size_t s = 0; s < n; ++s) {
-            row.size = 0;
-            appendCloserAmong<Dim>(row, sorted, s, partners + rowBegin[s], rowBegin[s + 1] - rowBegin[s], radius2);
-            const std::uint32_t* kept = row.partners.data();
-            const scalar* keptR2 = row.r2.data();
-            const std::size_t count = row.size;
+        const auto threads = static_cast<std::size_t>(threadCount());
+        const auto thread = static_cast<std::size_t>(threadIndex());
+        const std::size_t begin = n * thread / threads;
+        const std::size_t end = n * (thread + 1) / threads;
+        PartnerBuffer<true>& buffer = buffers[thread];
+        buffer.size = 0;
+        for (std::size_t s = begin; s < end; ++s) {
+            const std::size_t before = buffer.size;
+            appendCloserAmong<Dim>(buffer, sorted, s, partners + rowBegin[s], rowBegin[s + 1] - rowBegin[s], radius2);
+            offsets[order[s] + 1] = buffer.size - before;
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            prefixSum(list.offsets);
+            list.indices.resize(offsets[n]);
+            list.distances.resize(offsets[n]);
+        }
+        std::uint32_t* indices = list.indices.data();
+        scalar* distances = list.distances.data();
+        const std::uint32_t* kept = buffer.partners.data();
+        const scalar* keptR2 = buffer.r2.data();
+        std::size_t k = 0;
+        for (std::size_t s = begin; s < end; ++s) {
             const std::size_t place = offsets[order[s]];
-            for (std::size_t k = 0; k < count; ++k) {
-                indices[place + k] = order[kept[k]];
+            const std::size_t count = offsets[order[s] + 1] - place;
+            for (std::size_t j = 0; j < count; ++j) {
+                indices[place + j] = order[kept[k + j]];
             }
-            squareRoots(keptR2, distances + place, count);
+            squareRoots(keptR2 + k, distances + place, count);
+            k += count;
         }
     }
 }
 
+// KeepR2: the output is the neighbour list (rows in the caller's particle order, order[s]
+// for sorted s, with distances); otherwise a Verlet list (rows and entries in sorted order).
+template <bool KeepR2>
 class SymmetricRowBuilder {
 public:
-    // The neighbour list, rows in the caller's particle order (order[s] for sorted s), from
-    // pairs found once: appendUpper(s, buffer) appends the partners b > s of sorted particle
-    // s only (appendCloser, appendCloserAmong), all below reachEnd(s), which does not
-    // decrease with s. The distance of a pair is computed once and written to both rows.
+    using Rows = std::conditional_t<KeepR2, NeighbourList, CandidateRows>;
+
+    // The rows from pairs found once: appendUpper(s, buffer) appends the partners b > s of
+    // sorted particle s only (appendCloser), all below reachEnd(s), which does not decrease
+    // with s. The distance of a pair is computed once and written to both rows.
     template <class AppendUpper, class ReachEnd>
-    void build(NeighbourList& list, std::span<const std::uint32_t> order, const AppendUpper& appendUpper,
+    void build(Rows& rows, std::span<const std::uint32_t> order, const AppendUpper& appendUpper,
                const ReachEnd& reachEnd)
     {
         const std::size_t n = order.size();
-        std::vector<std::size_t>& offsets = list.offsets;
+        std::vector<std::size_t>& offsets = rows.offsets;
+        const auto rowOf = [&](std::size_t s) -> std::size_t {
+            if constexpr (KeepR2) {
+                return order[s];
+            } else {
+                return s;
+            }
+        };
         offsets.assign(n + 1, 0);
         upperCount_.resize(n);
         upperCursor_.resize(n);
@@ -308,19 +330,23 @@ public:
                         count += windows_[t].lower[s - windows_[t].begin];
                     }
                 }
-                offsets[order[s] + 1] = count;
+                offsets[rowOf(s) + 1] = count;
             }
 #pragma omp barrier
 #pragma omp single
             {
                 prefixSum(offsets);
-                list.indices.resize(offsets[n]);
-                list.distances.resize(offsets[n]);
+                if constexpr (KeepR2) {
+                    rows.indices.resize(offsets[n]);
+                    rows.distances.resize(offsets[n]);
+                } else {
+                    rows.entries.resize(offsets[n]);
+                }
             }
             // Each thread's lower entries of row s follow those of the threads before it;
             // the counts become fill cursors.
             for (std::size_t s = begin; s < end; ++s) {
-                std::size_t place = offsets[order[s]];
+                std::size_t place = offsets[rowOf(s)];
                 for (std::size_t t = 0; t < threads; ++t) {
                     Window& window = windows_[t];
                     if (window.contains(s)) {
@@ -335,21 +361,31 @@ public:
             const std::uint32_t* partners = own.pairs.partners.data();
             const scalar* r2s = own.pairs.r2.data();
             std::size_t* lower = own.lower.data();
-            std::uint32_t* indices = list.indices.data();
-            scalar* distances = list.distances.data();
+            std::uint32_t* indices = nullptr;
+            scalar* distances = nullptr;
+            if constexpr (KeepR2) {
+                indices = rows.indices.data();
+                distances = rows.distances.data();
+            } else {
+                indices = rows.entries.data();
+            }
             std::size_t k = 0;
             for (std::size_t s = begin; s < end; ++s) {
-                const std::uint32_t row = order[s];
                 std::size_t above = upperCursor_[s];
                 for (const std::size_t kEnd = k + upperCount_[s]; k < kEnd; ++k) {
                     const std::uint32_t b = partners[k];
-                    const scalar r = std::sqrt(r2s[k]);
-                    indices[above] = order[b];
-                    distances[above] = r;
-                    ++above;
                     const std::size_t below = lower[b - begin]++;
-                    indices[below] = row;
-                    distances[below] = r;
+                    if constexpr (KeepR2) {
+                        const scalar r = std::sqrt(r2s[k]);
+                        indices[above] = order[b];
+                        distances[above] = r;
+                        indices[below] = order[s];
+                        distances[below] = r;
+                    } else {
+                        indices[above] = b;
+                        indices[below] = static_cast<std::uint32_t>(s);
+                    }
+                    ++above;
                 }
             }
         }
@@ -361,8 +397,8 @@ private:
         std::size_t end = 0;
         // Counts of lower partners per sorted particle, then the fill cursors.
         std::vector<std::size_t> lower;
-        // The pairs this thread found: upper partners in the order found, with their r2.
-        PartnerBuffer<true> pairs;
+        // The pairs this thread found: upper partners in the order found (with their r2).
+        PartnerBuffer<KeepR2> pairs;
         bool contains(std::size_t s) const { return s >= begin && s < end; }
     };
     std::vector<std::uint32_t> upperCount_;
@@ -374,9 +410,9 @@ class CandidateRowBuilder {
 public:
     // append(s, buffer) appends every candidate of sorted particle s to buffer (appendCloser).
     template <class Append>
-    void build(std::size_t n, std::vector<std::size_t>& offsets, std::vector<std::uint32_t>& entries,
-               const Append& append)
+    void build(std::size_t n, CandidateRows& rows, const Append& append)
     {
+        std::vector<std::size_t>& offsets = rows.offsets;
         offsets.assign(n + 1, 0);
         buffers_.resize(static_cast<std::size_t>(maxThreadCount()));
 #pragma omp parallel if (n >= parallelMinimumParticles)
@@ -396,10 +432,10 @@ public:
 #pragma omp single
             {
                 prefixSum(offsets);
-                entries.resize(offsets[n]);
+                rows.entries.resize(offsets[n]);
             }
             std::copy_n(buffer.partners.begin(), buffer.size,
-                        entries.begin() + static_cast<std::ptrdiff_t>(offsets[begin]));
+                        rows.entries.begin() + static_cast<std::ptrdiff_t>(offsets[begin]));
         }
     }
 

@@ -29,7 +29,7 @@ private:
 
     CellGrid grid_;
     std::vector<scalar> sorted_;  // positions in cell order
-    neighbourRows::SymmetricRowBuilder rowBuilder_;
+    neighbourRows::SymmetricRowBuilder<true> rowBuilder_;
 };
 
 } // namespace mps

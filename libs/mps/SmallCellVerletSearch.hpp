@@ -6,11 +6,12 @@
 //     only in the small cells that can hold one (about 4/9 of the 3x3 big cells' area);
 //     and each pair is checked once: cells are visited in number order (rows bottom to
 //     top), only the cells of higher number in that neighbourhood are searched, and pairs
-//     within a cell once (about 2/9 of the traditional area overall). The Verlet list
-//     keeps each pair once, as found (a half list), and every update refines each pair
-//     once, writing a neighbour pair to both particles' rows with its distance computed
-//     once. The list is rebuilt when some particle has moved more than skin/2 since it
-//     was built.
+//     within a cell once (about 2/9 of the traditional area overall); a found pair enters
+//     both particles' Verlet lists. Every update refines each particle's neighbours from
+//     its own list, as the paper does (keeping the half list and refining each pair once
+//     measured slower: writing the other half of the rows scatters over memory at every
+//     refinement instead of once per build). The list is rebuilt when some particle has
+//     moved more than skin/2 since it was built.
 //
 // Usage (system/mpsSchemes)
 //     neighbourSearch  smallCellVerlet;
@@ -27,12 +28,9 @@ public:
 
 private:
     void findCandidates(scalar cutoff) override;
-    void refineCandidates() override;
     template <int Dim> void findCandidatesIn(scalar cutoff);
-    template <int Dim> void refineCandidatesIn();
 
-    neighbourRows::CandidateRowBuilder candidateBuilder_;
-    neighbourRows::SymmetricRowBuilder rowBuilder_;
+    neighbourRows::SymmetricRowBuilder<false> candidateBuilder_;
 };
 
 } // namespace mps

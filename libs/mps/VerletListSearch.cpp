@@ -22,9 +22,11 @@ void VerletListSearch::update(std::span<const Vector> positions)
     if (rebuild) {
         buildCandidates(positions);
     }
-    NeighbourSearchTimer timer(statistics_.listBuild);
-    gatherPositions(positions);
-    refineCandidates();
+    if (settings_.dimension == 2) {
+        refine<2>(positions);
+    } else {
+        refine<3>(positions);
+    }
 }
 
 std::vector<std::size_t> VerletListSearch::cellOrder(std::span<const Vector> positions) const
@@ -38,20 +40,23 @@ void VerletListSearch::buildCandidates(std::span<const Vector> positions)
     {
         NeighbourSearchTimer timer(statistics_.cellBuild);
         grid_.build(positions, settings_.dimension, cellSide_, cutoff);
-        gatherPositions(positions);
+        if (settings_.dimension == 2) {
+            neighbourRows::gatherSorted<2>(positions, grid_.order(), sorted_);
+        } else {
+            neighbourRows::gatherSorted<3>(positions, grid_.order(), sorted_);
+        }
     }
     NeighbourSearchTimer timer(statistics_.verletBuild);
     findCandidates(cutoff);
     skin_.reset(positions);
 }
 
-void VerletListSearch::gatherPositions(std::span<const Vector> positions)
+template <int Dim> void VerletListSearch::refine(std::span<const Vector> positions)
 {
-    if (settings_.dimension == 2) {
-        neighbourRows::gatherSorted<2>(positions, grid_.order(), sorted_);
-    } else {
-        neighbourRows::gatherSorted<3>(positions, grid_.order(), sorted_);
-    }
+    NeighbourSearchTimer timer(statistics_.listBuild);
+    neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
+    neighbourRows::refineOwnRows<Dim>(list_, grid_.order(), sorted_.data(), candidates_,
+                                      settings_.radius * settings_.radius, refineBuffers_);
 }
 
 } // namespace mps
