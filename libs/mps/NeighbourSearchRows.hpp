@@ -369,24 +369,30 @@ public:
             } else {
                 indices = rows.entries.data();
             }
+            // Per sorted particle: its upper partners into its own row (contiguous), then
+            // itself into each partner's row (scattered, but within the window).
             std::size_t k = 0;
             for (std::size_t s = begin; s < end; ++s) {
-                std::size_t above = upperCursor_[s];
-                for (const std::size_t kEnd = k + upperCount_[s]; k < kEnd; ++k) {
-                    const std::uint32_t b = partners[k];
-                    const std::size_t below = lower[b - begin]++;
-                    if constexpr (KeepR2) {
-                        const scalar r = std::sqrt(r2s[k]);
-                        indices[above] = order[b];
-                        distances[above] = r;
-                        indices[below] = order[s];
-                        distances[below] = r;
-                    } else {
-                        indices[above] = b;
-                        indices[below] = static_cast<std::uint32_t>(s);
+                const std::size_t above = upperCursor_[s];
+                const std::size_t count = upperCount_[s];
+                const std::uint32_t* upper = partners + k;
+                const std::uint32_t self = static_cast<std::uint32_t>(rowOf(s));
+                if constexpr (KeepR2) {
+                    for (std::size_t j = 0; j < count; ++j) {
+                        indices[above + j] = order[upper[j]];
                     }
-                    ++above;
+                    squareRoots(r2s + k, distances + above, count);
+                } else {
+                    std::copy_n(upper, count, indices + above);
                 }
+                for (std::size_t j = 0; j < count; ++j) {
+                    const std::size_t below = lower[upper[j] - begin]++;
+                    indices[below] = self;
+                    if constexpr (KeepR2) {
+                        distances[below] = distances[above + j];
+                    }
+                }
+                k += count;
             }
         }
     }
