@@ -1,16 +1,18 @@
 #pragma once
 // Description
 //     Race-free, deterministic assembly of the compressed rows a neighbour search produces,
-//     shared by the strategies. A search is described by a callable
-//         forEach(s, emit)   calls emit(b, r2) for every partner b of sorted particle s
-//     in the cell order of a CellGrid (sorted indices); the rows are written in the caller's
-//     particle order through order[] (sorted index -> particle index).
+//     shared by the strategies. Searches run in the cell order of a CellGrid (sorted
+//     indices); the neighbour list's rows are written in the caller's particle order
+//     through order[] (sorted index -> particle index).
 //
-//       buildOwnRows          each particle finds all its partners itself (both directions):
+//       PartnerBuffer,        candidates tested without a branch: every tested particle is
+//       appendCloser          written, only the closer ones advance the buffer
+//       buildOwnRows          forEach(s, emit) calls emit(b, r2) for every partner of s;
 //                             a count pass, a prefix sum and a fill pass, in parallel over
-//                             particles with nothing shared (the search runs twice rather
-//                             than buffering what it finds)
-//       refineOwnRows         the rows from a full Verlet list, each particle's own
+//                             particles with nothing shared (allPairs, cellLinked)
+//       refineOwnRows         the neighbour list from a full Verlet list, each particle from
+//                             its own row: one pass per thread into its buffer, then the rows
+//                             are placed (both Verlet strategies)
 //       SymmetricRowBuilder   each pair is found once, from its lower sorted index, kept in
 //                             the thread's pair buffer and written to both rows. Threads own
 //                             contiguous ranges of sorted particles; the lower half of a row
@@ -19,11 +21,12 @@
 //                             writes to disjoint places. Rows are: partners below in
 //                             ascending sorted order, then partners above in search order,
 //                             whatever the thread count. It builds the neighbour list
-//                             from cells (smallCellDirect) or from a half Verlet list
-//                             (smallCellVerlet).
-//       CandidateRowBuilder   rows in sorted order (a Verlet list, full or half), appended by
-//                             each thread to its own buffer in one pass and then concatenated
-//     The searches test candidates without a branch (PartnerBuffer, appendCloser).
+//                             (smallCellDirect) or a full Verlet list (smallCellVerlet).
+//       CandidateRowBuilder   a full Verlet list, each particle's row appended by its thread
+//                             to the thread's buffer in one pass, then concatenated (cellVerlet)
+//     The thread loops of refineOwnRows and CandidateRowBuilder look alike but are kept
+//     apart: merged into one helper, cellVerlet's Verlet build measured 20-30% slower in
+//     every run (the generated code, not the work, differs), which would bias the comparison.
 
 #include "core/Types.hpp"
 #include "mps/NeighbourList.hpp"
@@ -112,8 +115,9 @@ inline void prefixSum(std::vector<std::size_t>& offsets)
 }
 
 // Partners found without a branch per test: every tested particle is written at the end
-// and only the closer ones advance it (about a third of the tests fail, unpredictably, so
-// a branch would mispredict often). KeepR2: the squared distances are kept beside them.
+// and only the closer ones advance it (a third to two thirds of the tests fail, in no
+// predictable order, so a branch would mispredict often). KeepR2: the squared distances
+// are kept beside them.
 template <bool KeepR2>
 struct PartnerBuffer {
     std::vector<std::uint32_t> partners;
@@ -219,11 +223,11 @@ struct CandidateRows {
     std::vector<std::uint32_t> entries;
 };
 
-// Rows of a full Verlet list (sorted indices, both directions) refined to the neighbour
-// list: each particle measures its own candidates, so rows are filled independently. A
-// cheap count pass sizes the rows; the fill pass keeps each row's partners without a
-// branch per candidate (every candidate is written to a scratch row, only the closer ones
-// advance it: about a third fail, unpredictably) and then copies the row into place.
+// Rows of a full Verlet list refined to the neighbour list: each particle measures its own
+// candidates. Each thread keeps the rows of its particles in its buffer in one pass (a
+// count pass first measured slower: it repeats every test), then copies them into place
+// with the partners' particle indices and the square roots. buffers: one per thread, kept
+// between calls.
 template <int Dim>
 void refineOwnRows(NeighbourList& list, std::span<const std::uint32_t> order, const scalar* sorted,
                    const CandidateRows& candidates, scalar radius2, std::vector<PartnerBuffer<true>>& buffers)
