@@ -58,8 +58,9 @@ public:
 
     // A permutation (new index -> old index) that orders particles by cell, so that
     // neighbours are close in memory; the caller applies it to every field, then the next
-    // update rebuilds. The default orders by cells of side radius; the strategies order
-    // by their own cells, so that their cell sort then finds the particles already in order.
+    // update rebuilds. The default orders by cells of side radius; the small-cell
+    // strategies order by their own cells, so that their cell sort then finds the particles
+    // already in order, and the Verlet strategies by cells of side l0 when it is given.
     virtual std::vector<std::size_t> cellOrder(std::span<const Vector> positions) const;
 
     static std::unique_ptr<NeighbourSearch> New(const std::string& name,

@@ -29,9 +29,13 @@ void VerletListSearch::update(std::span<const Vector> positions)
     }
 }
 
+// By cells of side l0 when it is given, which for cellVerlet is finer than its own cells:
+// at a million particles its refinement measured 1.7x faster in that order (the same as
+// smallCellVerlet's, whose own cells these are); at 124224 particles it made no difference.
 std::vector<std::size_t> VerletListSearch::cellOrder(std::span<const Vector> positions) const
 {
-    return cellGridOrder(positions, settings_.dimension, cellSide_);
+    const scalar side = settings_.l0 > 0 ? settings_.l0 * (1 + cellSizeMargin) : cellSide_;
+    return cellGridOrder(positions, settings_.dimension, side);
 }
 
 void VerletListSearch::buildCandidates(std::span<const Vector> positions)
