@@ -29,9 +29,10 @@ void VerletListSearch::update(std::span<const Vector> positions)
     }
 }
 
-// By cells of side l0 when it is given, which for cellVerlet is finer than its own cells:
-// at a million particles its refinement measured 1.7x faster in that order (the same as
-// smallCellVerlet's, whose own cells these are); at 124224 particles it made no difference.
+// By cells of side l0 when it is given (smallCellVerlet's own cells, finer than
+// cellVerlet's): at a million particles cellVerlet's refinement measured 1.7x faster in
+// that order than in the order of its own cells, as fast as smallCellVerlet's; at 124224
+// particles it made no difference.
 std::vector<std::size_t> VerletListSearch::cellOrder(std::span<const Vector> positions) const
 {
     const scalar side = settings_.l0 > 0 ? settings_.l0 * (1 + cellSizeMargin) : cellSide_;
