@@ -8,9 +8,10 @@
 //     top), only the cells of higher number in that neighbourhood are searched, and pairs
 //     within a cell once (about 2/9 of the traditional area overall); a found pair enters
 //     both particles' Verlet lists. Every update refines each particle's neighbours from
-//     its own list, as the paper does (refining each pair once from a half list measured
-//     slower: writing the other half of the rows scatters over memory). The list is
-//     rebuilt when some particle has moved more than skin/2 since it was built.
+//     its own list, as the paper does (keeping the half list and refining each pair once
+//     measured slower: writing the other half of the rows scatters over memory at every
+//     refinement instead of once per build). The list is rebuilt when some particle has
+//     moved more than skin/2 since it was built.
 //
 // Usage (system/mpsSchemes)
 //     neighbourSearch  smallCellVerlet;
@@ -29,7 +30,7 @@ private:
     void findCandidates(scalar cutoff) override;
     template <int Dim> void findCandidatesIn(scalar cutoff);
 
-    neighbourRows::SymmetricRowBuilder<neighbourRows::NoValue> candidateBuilder_;
+    neighbourRows::SymmetricRowBuilder<false> candidateBuilder_;
 };
 
 } // namespace mps

@@ -29,9 +29,14 @@ void VerletListSearch::update(std::span<const Vector> positions)
     }
 }
 
+// By cells of side l0 when it is given (smallCellVerlet's own cells, finer than
+// cellVerlet's): at a million particles cellVerlet's refinement measured 1.7x faster in
+// that order than in the order of its own cells, as fast as smallCellVerlet's; at 124224
+// particles it made no difference.
 std::vector<std::size_t> VerletListSearch::cellOrder(std::span<const Vector> positions) const
 {
-    return cellGridOrder(positions, settings_.dimension, cellSide_);
+    const scalar side = settings_.l0 > 0 ? settings_.l0 * (1 + cellSizeMargin) : cellSide_;
+    return cellGridOrder(positions, settings_.dimension, side);
 }
 
 void VerletListSearch::buildCandidates(std::span<const Vector> positions)
@@ -55,8 +60,8 @@ template <int Dim> void VerletListSearch::refine(std::span<const Vector> positio
 {
     NeighbourSearchTimer timer(statistics_.listBuild);
     neighbourRows::gatherSorted<Dim>(positions, grid_.order(), sorted_);
-    neighbourRows::refineOwnRows<Dim>(list_, grid_.order(), sorted_.data(), candidateOffsets_, candidates_,
-                                      settings_.radius * settings_.radius);
+    neighbourRows::refineOwnRows<Dim>(list_, grid_.order(), sorted_.data(), candidates_,
+                                      settings_.radius * settings_.radius, refineBuffers_);
 }
 
 } // namespace mps

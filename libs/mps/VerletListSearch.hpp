@@ -3,12 +3,14 @@
 //     What the two Verlet-list strategies share: a list of candidates within
 //     radius + skin, built from a cell grid and kept until some particle has moved more
 //     than skin/2 since the build; every update refines each particle's neighbours from
-//     its own candidates. The strategies differ only in the cell side and in how they
-//     find the candidates (cellVerlet: every pair from both sides in the 3x3 big cells;
-//     smallCellVerlet: each pair once in the higher-numbered small cells).
+//     its own row of candidates, in one pass per thread (refineOwnRows). The strategies
+//     differ only in the cell side and in how they find the candidates (cellVerlet: every
+//     pair from both sides in the 3x3 big cells; smallCellVerlet: each pair once in the
+//     higher-numbered small cells, written to both rows).
 
 #include "mps/CellGrid.hpp"
 #include "mps/NeighbourSearch.hpp"
+#include "mps/NeighbourSearchRows.hpp"
 #include "mps/NeighbourSearchSkin.hpp"
 
 #include <cstdint>
@@ -24,14 +26,13 @@ public:
 protected:
     VerletListSearch(const NeighbourSearchSettings& settings, scalar cellSide);
 
-    // Fills candidateOffsets_ and candidates_ (rows of sorted indices, both directions)
-    // from grid_ and sorted_, with every pair closer than `cutoff`.
+    // Fills candidates_ (rows of sorted indices, both directions) from grid_ and sorted_,
+    // with every pair closer than `cutoff`.
     virtual void findCandidates(scalar cutoff) = 0;
 
     CellGrid grid_;
     std::vector<scalar> sorted_;  // positions in the cell order of the last build
-    std::vector<std::size_t> candidateOffsets_;
-    std::vector<std::uint32_t> candidates_;
+    neighbourRows::CandidateRows candidates_;
 
 private:
     void buildCandidates(std::span<const Vector> positions);
@@ -39,6 +40,7 @@ private:
 
     scalar cellSide_;
     NeighbourSearchSkin skin_;
+    std::vector<neighbourRows::PartnerBuffer<true>> refineBuffers_;  // one per thread
 };
 
 } // namespace mps
