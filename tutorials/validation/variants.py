@@ -38,7 +38,7 @@ def appended(text):
     ones and sub-dictionaries merge, so this also adds keys to an existing one)."""
     def change(original):
         return original.rstrip("\n") + "\n\n" + text
-    change.__name__ = "appended"
+    change.__name__ = "appended " + text  # the run fingerprint tells the texts apart
     return change
 
 
@@ -51,7 +51,8 @@ STABILISED = {
 
 
 def _schemes(key, value):
-    return {"system/mpsSchemes": {key: value}}
+    # Appended, not replaced in place: a tutorial may take the key from an #includeEtc.
+    return {"system/mpsSchemes": appended("%s %s;\n" % (key, value))}
 
 
 # name -> (what it changes, the changes)
