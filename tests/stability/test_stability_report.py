@@ -2,6 +2,7 @@
 
 import math
 import os
+import subprocess
 import tempfile
 import unittest
 
@@ -75,6 +76,23 @@ class Summary(unittest.TestCase):
                 stream.write("0.001 1 2\n")
             with self.assertRaisesRegex(ValueError, "solverStatistics.dat: no '# time step"):
                 stability.read_statistics(path)
+
+
+class RunCase(unittest.TestCase):
+    """tutorials/stability/runCase's -settings: the set's #includeEtc lines end the copy's
+    dictionaries; an unknown set is refused before anything runs."""
+
+    STABILITY = os.path.dirname(os.path.abspath(stability.__file__))
+
+    def test_an_unknown_settings_name_is_refused(self):
+        with tempfile.TemporaryDirectory() as folder:
+            dest = os.path.join(folder, "run")
+            result = subprocess.run([os.path.join(self.STABILITY, "runCase"), "-settings", "nope",
+                                     os.path.join(self.STABILITY, "stillTank"), dest],
+                                    capture_output=True, text=True)
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("runCase: no settings 'nope' (etc/caseDicts/nope/mpsSchemes)", result.stderr)
+            self.assertFalse(os.path.exists(os.path.join(dest, "log.mpsSolve")))
 
 
 if __name__ == "__main__":
