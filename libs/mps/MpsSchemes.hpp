@@ -48,7 +48,7 @@
 //     diagonally dominant. gamma = 1, alpha = 0 is the bare equation of the paper.
 //     `divergenceSource yes` adds the projection's velocity-divergence source (rho/dt) div u*
 //     (Tanaka & Masunaga's mixed source, used with a small relaxation such as 0.01) and
-//     writes the Neumann wall rows in the same projection form,
+//     writes the Neumann wall condition in the same projection form,
 //     p_w - p_f = (rho/dt) (u*_f - u_w).(r_w - r_f); walls then stay out of div u*. The
 //     centred divergence, like n*, does not see rows moving against each other, but unlike
 //     n* it is zero for a fluid at rest whatever its neighbourhood, so surface and wall

@@ -100,7 +100,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectRegistry& function
     pressureSolver_ = PressureSolver::New(pressureSettings_);
     if (pressureSolver_->needsSymmetricMatrix() && hasNeumannWalls(schemes_.wallBoundary)) {
         throw Error("pressure solver " + pressureSettings_.solver +
-                        " needs a symmetric matrix, but the Neumann wall rows make it "
+                        " needs a symmetric matrix, but the Neumann walls substituted into the fluid rows make it "
                         "non-symmetric; use BiCGSTAB, UMFPACK or KLU, or 'wallBoundary "
                         "dummyParticles;' in system/mpsSchemes",
                     {(case_.system() / "mpsSolution").string(), 0});
@@ -439,7 +439,7 @@ void MpsSolver::advance(scalar dt)
         std::span<const scalar> velocityDivergence;
         if (schemes_.divergenceSource) {
             velocityDivergence_.resize(count);
-            // Neumann rows carry the wall's share of the projection, so walls stay out of div u*.
+            // The Neumann walls' jumps carry their share of the projection, so walls stay out of div u*.
             divergence(list, kernel_, schemes_.gradientCorrection, particles_.position(), particles_.U(),
                        hasNeumannWalls(schemes_.wallBoundary) ? fluidMask_ : interactingMask_, fluidMask_,
                        velocityDivergence_);

@@ -11,11 +11,11 @@
 //                           p_w - p_f = rho (f - a_wall).(r_w - r_f)
 //                       (f: body force per unit mass; a_wall: the wall's acceleration of the
 //                       last step). Dummies take no part. The system is not symmetric.
-//       neumannLayers   the same rows for every wall layer, dummies included, which then
+//       neumannLayers   the same condition for every wall layer, dummies included, which then
 //                       also take part in the Laplacian rows of the fluid.
 //                       A wall particle with no fluid neighbour, or whose nearest fluid
 //                       particle is on the free surface (a dry wall), keeps p = 0. With
-//                       the divergence source the rows take the projection form
+//                       the divergence source the condition takes the projection form
 //                       p_w - p_f = (rho/dt) (u*_f - u_w).(r_w - r_f).
 //       dummyParticles  wall particles solve the Poisson equation like fluid particles
 //                       (and are tested for the free surface); dummies only count in the
@@ -47,12 +47,12 @@ struct PressureEquationInput {
     std::span<const std::uint8_t> freeSurface;
     std::span<const scalar> compensation;   // ECS_i, or empty when switched off
     std::span<const scalar> velocityDivergence;  // div u*: (rho/dt) div u* joins the source; or empty
-    std::span<const Vector> velocities;          // u*, for the projection form of the Neumann rows
+    std::span<const Vector> velocities;          // u*, for the projection form of the Neumann walls
     scalar rho = 1000;
     scalar deltaT = 0;
     scalar sourceRelaxation = 1;  // gamma on rho (n0 - n*)/(n0 dt^2)
     scalar compressibility = 0;   // alpha: -(rho alpha/dt^2) p_i on the Laplacian rows
-    Vector wallForce = Vector::Zero();      // f - a_wall for the Neumann rows
+    Vector wallForce = Vector::Zero();      // f - a_wall for the Neumann walls
 };
 
 struct PressureSystem {

@@ -3,7 +3,7 @@
 //     Linear solvers for the pressure Poisson equation, selected in system/mpsSolution.
 //     Iterative solves start from the last pressure (warm start).
 //       BiCGSTAB  Eigen's stabilised bi-conjugate gradients, for the non-symmetric matrix
-//                 the Neumann wall rows give; preconditioner none | diagonal | ILUT
+//                 the Neumann walls give; preconditioner none | diagonal | ILUT
 //                 (Eigen's IncompleteLUT, with dropTolerance and fillFactor)
 //       UMFPACK   SuiteSparse's multifrontal LU (direct, any matrix)
 //       KLU       SuiteSparse's sparse LU for circuit-like matrices (direct, any matrix)
