@@ -5,16 +5,14 @@
 namespace mps {
 
 void correct(ParticleFields& particles, const NeighbourList& neighbours,
-             const KernelConstants& kernel, GradientScheme scheme, bool correctiveMatrix, scalar rho, scalar deltaT,
+             const KernelConstants& kernel, const GradientForm& form, scalar rho, scalar deltaT,
              std::span<const Vector> startPositions, Mask neighbourMask, Mask minimumMask,
-             Mask fluidMask,
-             std::span<Vector> pressureGradient)
+             Mask fluidMask, std::span<Vector> pressureGradient)
 {
     auto& x = particles.position();
     auto& u = particles.U();
-    gradient(neighbours, kernel, scheme, correctiveMatrix, std::span<const Vector>(x),
-             std::span<const scalar>(particles.p()), neighbourMask, minimumMask, fluidMask,
-             pressureGradient);
+    gradient(neighbours, kernel, form, std::span<const Vector>(x), std::span<const scalar>(particles.p()),
+             neighbourMask, minimumMask, fluidMask, pressureGradient);
     const auto count = static_cast<std::ptrdiff_t>(x.size());
 #pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {

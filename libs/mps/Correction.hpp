@@ -21,9 +21,8 @@
 namespace mps {
 
 void correct(ParticleFields& particles, const NeighbourList& neighbours,
-             const KernelConstants& kernel, GradientScheme scheme, bool correctiveMatrix, scalar rho, scalar deltaT,
+             const KernelConstants& kernel, const GradientForm& form, scalar rho, scalar deltaT,
              std::span<const Vector> startPositions, Mask neighbourMask, Mask minimumMask,
-             Mask fluidMask,
-             std::span<Vector> pressureGradient);
+             Mask fluidMask, std::span<Vector> pressureGradient);
 
 } // namespace mps

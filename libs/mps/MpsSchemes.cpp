@@ -55,10 +55,11 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
         s.radii.gradient = supportRadius(*radii, "gradient", s.radii.gradient);
         s.radii.laplacian = supportRadius(*radii, "laplacian", s.radii.laplacian);
     }
-    s.gradient = dict.getWord("gradient", {"standard", "minimumPressure"}, "minimumPressure") ==
-                         "standard"
-                     ? GradientScheme::standard
-                     : GradientScheme::minimumPressure;
+    const std::string gradient =
+        dict.getWord("gradient", {"standard", "minimumPressure", "hydrostaticMinimumPressure"}, "minimumPressure");
+    s.gradient = gradient == "standard"          ? GradientScheme::standard
+                 : gradient == "minimumPressure" ? GradientScheme::minimumPressure
+                                                 : GradientScheme::hydrostaticMinimumPressure;
     s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", false);
     s.freeSurface.scheme =
         dict.getWord("freeSurface", {"numberDensity", "coveredCircle"}, "coveredCircle") ==
@@ -128,7 +129,12 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
 
 const char* name(GradientScheme scheme)
 {
-    return scheme == GradientScheme::standard ? "standard" : "minimumPressure";
+    switch (scheme) {
+    case GradientScheme::standard: return "standard";
+    case GradientScheme::minimumPressure: return "minimumPressure";
+    case GradientScheme::hydrostaticMinimumPressure: return "hydrostaticMinimumPressure";
+    }
+    return "unknown";
 }
 
 const char* name(FreeSurfaceScheme scheme)

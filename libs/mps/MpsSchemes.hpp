@@ -7,6 +7,13 @@
 //     neighbourhood (Koshizuka & Oka 1996), so every pair pushes particles apart and the
 //     tensile instability of the `standard` form (p_j - p_i) cannot clump particles in
 //     violent flows; `standard` is the plain operator, exact for linear fields.
+//     `hydrostaticMinimumPressure` takes min(p_i, min_j (p_j + rho |f| r_ij)), f the body
+//     force (less the walls' acceleration): a neighbour counts as low only where the
+//     pressure falls faster than at rest. Water at rest then feels the standard gradient,
+//     whereas the plain minimum turns the hydrostatic drop rho g l0 to the row above into
+//     a spring that holds every particle to its lattice site and keeps still water
+//     trembling; at an impact, where the pressure falls by far more than rho g r_ij, the
+//     pairs still repel.
 //
 //     gradientCorrection: `yes` multiplies the gradient by Khayyer & Gotoh's (2011) corrective
 //     matrix, making it exact for linear fields on one-sided neighbourhoods: the top row of
@@ -60,7 +67,7 @@
 //
 // Usage
 //     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 4.0; } // in l0
-//     gradient                  minimumPressure;   // standard | minimumPressure
+//     gradient                  minimumPressure;   // standard | minimumPressure | hydrostaticMinimumPressure
 //     gradientCorrection        no;
 //     freeSurface               coveredCircle;     // numberDensity | coveredCircle
 //     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
@@ -81,7 +88,7 @@
 
 namespace mps {
 
-enum class GradientScheme { standard, minimumPressure };
+enum class GradientScheme { standard, minimumPressure, hydrostaticMinimumPressure };
 enum class FreeSurfaceScheme { numberDensity, coveredCircle };
 enum class WallBoundary { neumann, neumannLayers, dummyParticles };
 

@@ -491,8 +491,11 @@ void MpsSolver::advance(scalar dt)
             minimumMask_[i] = interactingMask_[i] && system_.solved(i);
             gradientMask_[i] = fluidMask_[i] || minimumMask_[i];
         }
-        correct(particles_, list, kernel_, schemes_.gradient, schemes_.gradientCorrection, rho_, dt, startPositions_,
-                gradientMask_, minimumMask_, fluidMask_, pressureGradient_);
+        // At rest relative to the walls the pressure grows at rho (f - a_wall), as in the Neumann condition.
+        const GradientForm form{schemes_.gradient, schemes_.gradientCorrection,
+                                rho_ * (bodyForce - wallAcceleration_).norm()};
+        correct(particles_, list, kernel_, form, rho_, dt, startPositions_, gradientMask_, minimumMask_, fluidMask_,
+                pressureGradient_);
     }
     if (!models_->at(Stage::shifting).empty()) {
         const auto scope = timers_.measure(TimedStage::shifting);

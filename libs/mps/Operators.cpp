@@ -73,9 +73,9 @@ void visitGradientPairs(const NeighbourList& list, std::size_t i, scalar re, Mas
 
 } // namespace
 
-void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
-              bool correctiveMatrix, std::span<const Vector> positions, std::span<const scalar> phi,
-              Mask neighbourMask, Mask minimumMask, Mask targetMask, std::span<Vector> result)
+void gradient(const NeighbourList& list, const KernelConstants& kernel, const GradientForm& form,
+              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
+              Mask minimumMask, Mask targetMask, std::span<Vector> result)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
@@ -86,23 +86,27 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, Gradient
             result[i].setZero();
             continue;
         }
+        // The reference min(phi_i, min_j (phi_j + s r_ij)): with s = 0 the neighbourhood's
+        // minimum; with the hydrostatic slope s no neighbour of a field at rest is low enough
+        // to count, and the gradient is the standard one.
         scalar reference = phi[i];
-        if (scheme == GradientScheme::minimumPressure) {
+        if (form.scheme != GradientScheme::standard) {
+            const scalar slope = form.scheme == GradientScheme::hydrostaticMinimumPressure ? form.hydrostaticSlope : 0;
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 const auto j = list.indices[k];
                 if (list.distances[k] < re && minimumMask[j]) {
-                    reference = std::min(reference, phi[j]);
+                    reference = std::min(reference, phi[j] + slope * list.distances[k]);
                 }
             }
         }
         Vector sum = Vector::Zero();
         Eigen::Matrix3d moment;
-        visitGradientPairs(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix, moment,
-                           [&](std::uint32_t j, scalar weight, const Vector& rij) {
+        visitGradientPairs(list, static_cast<std::size_t>(i), re, neighbourMask, positions, form.correctiveMatrix,
+                           moment, [&](std::uint32_t j, scalar weight, const Vector& rij) {
                                sum += ((phi[j] - reference) * weight) * rij;
                            });
         Eigen::Matrix3d inverse;
-        result[i] = correctiveMatrix && invertMoment(moment, kernel.dimension, inverse) ? Vector(inverse * sum)
+        result[i] = form.correctiveMatrix && invertMoment(moment, kernel.dimension, inverse) ? Vector(inverse * sum)
                                                                                         : Vector(factor * sum);
     }
 }

@@ -6,7 +6,9 @@
 //       gradient        <grad phi>_i = d/n0 sum_j (phi_j - phi_i) (r_j - r_i) w / r_ij^2
 //                       (minimumPressure: phi_i replaced by min(phi_i, min_j phi_j), the
 //                       minimum taken over the neighbours in `minimumMask`, in the solver
-//                       those whose pressure was solved, not set to 0 as surface or dry wall); with
+//                       those whose pressure was solved, not set to 0 as surface or dry wall;
+//                       hydrostaticMinimumPressure: by min(phi_i, min_j (phi_j + s r_ij)),
+//                       s the hydrostatic slope, so only a drop steeper than s counts); with
 //                       `correctiveMatrix` the sum is multiplied by the inverse of
 //                       sum_j w r_ij r_ij^T / r_ij^2 instead of d/n0 (Khayyer & Gotoh 2011),
 //                       exact for linear fields in any neighbourhood, one-sided included
@@ -30,9 +32,18 @@ using Mask = std::span<const std::uint8_t>;
 void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask,
                    std::span<scalar> n);
 
-void gradient(const NeighbourList& list, const KernelConstants& kernel, GradientScheme scheme,
-              bool correctiveMatrix, std::span<const Vector> positions, std::span<const scalar> phi,
-              Mask neighbourMask, Mask minimumMask, Mask targetMask, std::span<Vector> result);
+// How the gradient is formed: `hydrostaticSlope` is the s of hydrostaticMinimumPressure,
+// in the solver rho |f - a_wall| (body force less the walls' acceleration), the steepest
+// pressure gradient of water at rest.
+struct GradientForm {
+    GradientScheme scheme = GradientScheme::standard;
+    bool correctiveMatrix = false;
+    scalar hydrostaticSlope = 0;
+};
+
+void gradient(const NeighbourList& list, const KernelConstants& kernel, const GradientForm& form,
+              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
+              Mask minimumMask, Mask targetMask, std::span<Vector> result);
 
 // <div u>_i = d/n0 sum_j (u_j - u_i).(r_j - r_i) w / r_ij^2 over the gradient's radius, or
 // with `correctiveMatrix` the trace of the corrected velocity gradient: exact for linear

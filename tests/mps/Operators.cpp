@@ -53,13 +53,13 @@ TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^
         quadratic[i] = x[i].squaredNorm();
     }
     std::vector<Vector> grad(x.size());
-    gradient(list, kernel, GradientScheme::standard, false, x, linear, all, all, all, grad);
+    gradient(list, kernel, {GradientScheme::standard, false}, x, linear, all, all, all, grad);
     CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));
     CHECK(grad[centre].y() == Approx(slope.y()).epsilon(1e-10));
 
     // The minimum-pressure variant shifts phi_i by a constant, whose contributions cancel
     // on a symmetric neighbourhood: exact here too, but not next to the edge.
-    gradient(list, kernel, GradientScheme::minimumPressure, false, x, linear, all, all, all, grad);
+    gradient(list, kernel, {GradientScheme::minimumPressure, false}, x, linear, all, all, all, grad);
     CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));
     const std::size_t edge = 7;  // bottom row, no neighbours below
     CHECK(std::abs(grad[edge].y() - slope.y()) > 1.0);
@@ -90,9 +90,9 @@ TEST_CASE("the corrective matrix makes the gradient exact on a one-sided neighbo
     const std::size_t corner = 14 * 15;
     std::vector<Vector> grad(x.size());
     for (const auto scheme : {GradientScheme::standard, GradientScheme::minimumPressure}) {
-        gradient(list, kernel, scheme, false, x, p, all, all, all, grad);
+        gradient(list, kernel, {scheme, false}, x, p, all, all, all, grad);
         CHECK(grad[surface].y() == Approx(-0.5 * rhoG).epsilon(0.01));  // half a neighbourhood
-        gradient(list, kernel, scheme, true, x, p, all, all, all, grad);
+        gradient(list, kernel, {scheme, true}, x, p, all, all, all, grad);
         for (const std::size_t i : {surface, corner}) {
             CHECK(grad[i].y() == Approx(-rhoG).epsilon(1e-10));
             CHECK(grad[i].x() == Approx(0).margin(1e-9 * rhoG));
@@ -104,9 +104,56 @@ TEST_CASE("the corrective matrix makes the gradient exact on a one-sided neighbo
     const std::vector<scalar> pairP{0, 1};
     std::vector<Vector> pairGrad(2);
     const auto both = test::allOf(2);
-    gradient(pairList, kernel, GradientScheme::standard, true, pair, pairP, both, both, both, pairGrad);
+    gradient(pairList, kernel, {GradientScheme::standard, true}, pair, pairP, both, both, both, pairGrad);
     CHECK(std::isfinite(pairGrad[0].x()));
     CHECK(pairGrad[0].x() == Approx(kernel.dimension / kernel.n0Gradient * 1.1 / l0));
+}
+
+TEST_CASE("the hydrostatic minimum-pressure gradient leaves water at rest alone and still repels "
+          "a compressed pair", "[operators]")
+{
+    const Block block;
+    const auto& [l0, x, kernel, list, all] = block;
+    const scalar rhoG = 9810;
+    const scalar top = x.back().y();
+    std::vector<scalar> p(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        p[i] = rhoG * (top - x[i].y());
+    }
+    const GradientForm hydrostatic{GradientScheme::hydrostaticMinimumPressure, true, rhoG};
+    const GradientForm minimum{GradientScheme::minimumPressure, true};
+    std::vector<Vector> grad(x.size());
+    std::vector<Vector> minimumGrad(x.size());
+    gradient(list, kernel, hydrostatic, x, p, all, all, all, grad);
+    gradient(list, kernel, minimum, x, p, all, all, all, minimumGrad);
+    // Every particle, bed row and corners included, feels exactly rho g; the plain minimum
+    // gives the bed row (whose neighbours all lie above it, at lower pressure) an upward
+    // gradient instead: a push into the bed.
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        CHECK(grad[i].y() == Approx(-rhoG).epsilon(1e-10));
+        CHECK(grad[i].x() == Approx(0).margin(1e-9 * rhoG));
+    }
+    const std::size_t bed = 7;
+    CHECK(minimumGrad[bed].y() > 0);
+
+    // A pair squeezed to 0.4 l0 in the middle at a pressure far above its surroundings: the
+    // standard gradient has no p_j - p_i between the two to push them apart, the minimum
+    // forms do (the gradient at a points towards b, so the force on a points away from it).
+    std::vector<Vector> squeezed = x;
+    const std::size_t a = 7 * 15 + 7;
+    const std::size_t b = a + 1;
+    squeezed[a].x() += 0.3 * l0;
+    squeezed[b].x() -= 0.3 * l0;
+    const NeighbourList squeezedList = test::bruteForceNeighbours(squeezed, kernel.maxRadius());
+    std::vector<scalar> spike(p);
+    spike[a] = spike[b] = p[a] + 100 * rhoG * l0;
+    const Vector ab = (squeezed[b] - squeezed[a]).normalized();
+    gradient(squeezedList, kernel, {GradientScheme::standard, true}, squeezed, spike, all, all, all, grad);
+    const scalar standardPush = grad[a].dot(ab);
+    gradient(squeezedList, kernel, hydrostatic, squeezed, spike, all, all, all, grad);
+    gradient(squeezedList, kernel, minimum, squeezed, spike, all, all, all, minimumGrad);
+    CHECK(grad[a].dot(ab) > 10 * std::abs(standardPush) + 10 * rhoG);
+    CHECK(grad[a].dot(ab) == Approx(minimumGrad[a].dot(ab)).epsilon(0.05));
 }
 
 TEST_CASE("the divergence of a linear velocity field is exact in the interior", "[operators]")

@@ -18,28 +18,43 @@ constexpr scalar g = 9.81;
 constexpr scalar rho = 1000;
 
 // The stabilised set (etc/caseDicts/stabilised, docs/solver.md "Two sets of settings"):
-// Neumann condition on all wall layers, corrected gradient, mixed source, and shifting that
-// moves the velocity with the particle. The paper's set turns the tank into sloshing.
+// Neumann condition on all wall layers, corrected hydrostatic minimum-pressure gradient,
+// mixed source, and shifting that moves the velocity with the particle. The paper's set
+// turns the tank into sloshing.
 void useStabilisedSettings(test::CaseFiles& files)
 {
     files.text["system/mpsSchemes"] += "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n";
     files.text["constant/mpsModels"] += "#includeEtc \"caseDicts/stabilised/mpsModels\"\n";
 }
 
+// The pressure at the bed (y = 0) under the middle half of the tank: the mean of the first
+// fluid layer (l0/2 above it) and the bed's wall layer (l0/2 below it).
+scalar bedPressure(const ParticleFields& fields, const test::TankSpec& spec)
+{
+    scalar sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        const Vector& x = fields.position()[i];
+        const bool central = x.x() > 0.25 * spec.tankColumns * spec.l0 && x.x() < 0.75 * spec.tankColumns * spec.l0;
+        const bool bedWall = fields.type()[i] == static_cast<label>(ParticleType::wall) &&
+                             std::abs(x.y() + 0.5 * spec.l0) < 1e-9;
+        if (central && ((fields.isFluid(i) && x.y() < spec.l0) || bedWall)) {
+            sum += fields.p()[i];
+            ++count;
+        }
+    }
+    return sum / count;
+}
+
 } // namespace
 
-// Not run by default: this target of issue 4 is not met yet (run it with
-// `test_solver "[stillTank]"`). Measured 13 December 2026 with the stabilised set: max
-// speed 0.079 m/s (3 % of sqrt(gH) is 0.042); bed pressure, averaged over every step of the
-// last second, 4.7 % below rho g H (2.3 % below rho g (H - l0/2), the depth of the top
-// particles' centres, where MPS puts p = 0), while from step to step it varies by about
-// +-30 %, so single snapshots say little; 22 particles flagged at the end, one of them on
-// the bed.
-TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stillTank]")
+// The solver issue's still-tank target, with the stabilised set: 2 s at rest.
+TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[solver][stillTank]")
 {
     test::TankSpec spec;  // 20 x 20 fluid particles, l0 = 0.01 m
     const scalar depth = spec.fluidRows * spec.l0;
     const scalar width = spec.tankColumns * spec.l0;
+    const scalar hydrostatic = rho * g * depth;
     const auto root = test::scratchCase("stillTank");
     test::CaseFiles files(spec);
     useStabilisedSettings(files);
@@ -49,8 +64,7 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
            "writeInterval 1; probeLocations ((" << 0.25 * width << " 0 0) (" << 0.5 * width
         << " 0 0) (" << 0.75 * width << " 0 0)); } }\n";
     files.text["system/controlDict"] += "endTime 2;\nwriteInterval 0.1;\n" + bed.str();
-    const ParticleFields initial = test::makeTank(spec);
-    files.write(root, initial);
+    files.write(root, test::makeTank(spec));
 
     const auto run = test::runTool("mpsSolve", root);
     INFO(run.tail());
@@ -59,23 +73,32 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
     const Case tank(root);
     const auto times = tank.times();
     REQUIRE(times.back().value == Approx(2.0));
-
-    scalar maxSpeed = 0;
     for (const auto& time : times) {
         const ParticleFields fields = readTimeFolder(tank, time.name);
-        REQUIRE(std::count(fields.type().begin(), fields.type().end(), 0) ==
-                spec.fluidColumns * spec.fluidRows);
+        INFO("time " << time.name);
+        REQUIRE(std::count(fields.type().begin(), fields.type().end(), 0) == spec.fluidColumns * spec.fluidRows);
+        scalar maxSpeed = 0;
         for (std::size_t i = 0; i < fields.size(); ++i) {
             if (fields.isFluid(i)) {
                 maxSpeed = std::max(maxSpeed, fields.U()[i].norm());
             }
         }
+        INFO("max speed " << maxSpeed << " m/s, sqrt(gH) = " << std::sqrt(g * depth) << " m/s");
+        CHECK(maxSpeed < 0.03 * std::sqrt(g * depth));
+        if (time.value >= 1.0) {
+            // MPS puts p = 0 at the top particles' centres, l0/2 below the water's top: the
+            // bed then reads rho g (H - l0/2), 2.5 % low at this resolution.
+            const scalar p = bedPressure(fields, spec);
+            INFO("bed pressure " << p << " Pa, rho g H = " << hydrostatic << " Pa");
+            CHECK(std::abs(p - hydrostatic) < 0.03 * hydrostatic);
+        }
     }
 
-    // Bed pressure: the three sensors' mean over every step of the last second.
+    // Step by step over the last second the sensors (the first fluid layer, l0 below the top
+    // particles' centres) read rho g (H - l0) to 1 %: no pressure noise from step to step.
     std::ifstream probes(root / "postProcessing" / "bed" / "0" / "p");
     REQUIRE(probes);
-    scalar bottomPressure = 0;
+    const scalar firstLayer = rho * g * (depth - spec.l0);
     int samples = 0;
     for (std::string line; std::getline(probes, line);) {
         std::istringstream words(line);
@@ -83,18 +106,12 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[.][solver][stil
         if (line.empty() || line[0] == '#' || !(words >> t) || t < 1.0) {
             continue;
         }
-        for (scalar value = 0; words >> value;) {
-            bottomPressure += value;
-            ++samples;
+        for (scalar value = 0; words >> value; ++samples) {
+            INFO("time " << t << ": sensor " << value << " Pa, rho g (H - l0) = " << firstLayer << " Pa");
+            CHECK(std::abs(value - firstLayer) < 0.01 * firstLayer);
         }
     }
-    REQUIRE(samples > 0);
-    bottomPressure /= samples;
-    const scalar hydrostatic = rho * g * depth;
-    INFO("bed pressure " << bottomPressure << " Pa, rho g H = " << hydrostatic << " Pa");
-    CHECK(std::abs(bottomPressure - hydrostatic) < 0.03 * hydrostatic);
-    INFO("max speed " << maxSpeed << " m/s, sqrt(gH) = " << std::sqrt(g * depth));
-    CHECK(maxSpeed < 0.03 * std::sqrt(g * depth));
+    CHECK(samples >= 3 * 1000);
 
     // Free surface at the end: every flagged particle is in the top row, and the top row is flagged.
     const ParticleFields last = readTimeFolder(tank, times.back().name);
@@ -133,66 +150,19 @@ TEST_CASE("still water keeps its particles, its surface and its bottom pressure 
         CHECK(std::count(fields.type().begin(), fields.type().end(), 0) ==
               spec.fluidColumns * spec.fluidRows);
         const auto& flags = fields.get<label>("freeSurface");
-        scalar sum = 0;
-        int count = 0;
         int flagged = 0;
         for (std::size_t i = 0; i < fields.size(); ++i) {
-            const Vector& x = fields.position()[i];
             if (flags[i]) {
                 ++flagged;
-                CHECK(x.y() > depth - 1.5 * spec.l0);
-            }
-            const bool central = x.x() > 0.25 * spec.tankColumns * spec.l0 &&
-                                 x.x() < 0.75 * spec.tankColumns * spec.l0;
-            const bool bottomWall = fields.type()[i] == 1 && std::abs(x.y() + 0.5 * spec.l0) < 1e-9;
-            if (central && ((fields.isFluid(i) && x.y() < spec.l0) || bottomWall)) {
-                sum += fields.p()[i];
-                ++count;
+                CHECK(fields.position()[i].y() > depth - 1.5 * spec.l0);
             }
         }
         CHECK(flagged == spec.fluidColumns);
         // After the start-up pressure wave of the first 0.04 s (gravity switched on at t = 0).
         if (time.value >= 0.04 - 1e-9) {
-            INFO("time " << time.name << ": bottom pressure " << sum / count << " Pa");
-            CHECK(std::abs(sum / count - rho * g * depth) < 0.03 * rho * g * depth);
+            const scalar p = bedPressure(fields, spec);
+            INFO("time " << time.name << ": bed pressure " << p << " Pa");
+            CHECK(std::abs(p - rho * g * depth) < 0.03 * rho * g * depth);
         }
-    }
-}
-
-TEST_CASE("with the stabilised settings the tank stays at rest for 0.5 s", "[solver][stillTankSettings]")
-{
-    test::TankSpec spec;
-    const scalar depth = spec.fluidRows * spec.l0;
-    const auto root = test::scratchCase("stillTankSettings");
-    test::CaseFiles files(spec);
-    useStabilisedSettings(files);
-    files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.05;\n";
-    files.write(root, test::makeTank(spec));
-    const auto run = test::runTool("mpsSolve", root);
-    INFO(run.tail());
-    REQUIRE(run.exitCode == 0);
-
-    const Case tank(root);
-    const auto times = tank.times();
-    REQUIRE(times.back().value == Approx(0.5));
-    for (const auto& time : times) {
-        if (time.value == 0) {
-            continue;
-        }
-        const ParticleFields fields = readTimeFolder(tank, time.name);
-        CHECK(std::count(fields.type().begin(), fields.type().end(), 0) ==
-              spec.fluidColumns * spec.fluidRows);
-        const auto& flags = fields.get<label>("freeSurface");
-        scalar maxSpeed = 0;
-        for (std::size_t i = 0; i < fields.size(); ++i) {
-            if (fields.isFluid(i)) {
-                maxSpeed = std::max(maxSpeed, fields.U()[i].norm());
-            }
-            if (flags[i]) {
-                CHECK(fields.position()[i].y() > depth - 2.5 * spec.l0);  // the top two rows
-            }
-        }
-        INFO("time " << time.name << ": max speed " << maxSpeed << " m/s");
-        CHECK(maxSpeed < 0.05 * std::sqrt(g * depth));
     }
 }

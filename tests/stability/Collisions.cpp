@@ -6,13 +6,13 @@
 // blocks, the fall from the drop's top for the drop): room for the splash jets.
 //
 // Open targets, [!mayfail] (measured 13 December 2026 at these settings): when the blocks
-// meet (t = 0.088 s) the pressure throws particles out at 135 U, the energy grows 500-fold
-// and 78 of 100 particles leave the domain, without the solver stopping; the drop meets
-// every bound but the energy (+10 % at the impact). With the stabilised set
-// (etc/caseDicts/stabilised) nothing is lost in either and the speeds stay bounded (blocks
-// 1.99 U, drop 1.87 sqrt(2 g H)), but the velocity that set's shifting adds (dr/dt) turns
-// the squeeze of an impact into a rebound: energy +6.4 % (blocks) and +18 % (drop), and the
-// blocks' mean density error reaches 10 %; those stay open targets.
+// meet (t = 0.088 s) the pressure throws particles out at 12 U, the energy grows fourfold
+// and 4 particles go through the walls; the drop meets every bound but the energy (+6 % at
+// the impact). With the stabilised set (etc/caseDicts/stabilised) nothing is lost in either
+// and the speeds stay bounded (blocks 1.98 U, drop 1.92 sqrt(2 g H)), but the velocity that
+// set's shifting adds (dr/dt) turns the squeeze of an impact into a rebound: energy +6.4 %
+// (blocks) and +18 % (drop), and the blocks' mean density error reaches 10 %; those stay
+// open targets.
 
 #include "StabilityBounds.hpp"
 

@@ -4,14 +4,14 @@
 // stop with its fatal report naming time and step, leave no partly written time folder,
 // and every time folder it wrote must hold finite values only.
 //
-// Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 five particles are
-// lost, the energy grows 2.5 % and the fastest particle reaches 2.7 sqrt(2 g H). At maxCo 5
+// Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 nine particles are
+// lost, the energy grows 2.2 % and the fastest particle reaches 3.8 sqrt(2 g H). At maxCo 5
 // the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
 // 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
 // have left the domain or outrun 10 sqrt(2 g h) = 34 m/s. With the stabilised set
-// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing; its energy grows 4 % and its
+// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing; its energy grows 3.4 % and its
 // fastest particle, 1.5 to 2.3 sqrt(2 g H) from one build to the next (round-off decides
-// which splash is fastest), stays an open target like the energy.
+// which splash is fastest; 1.94 now), stays an open target like the energy.
 
 #include "StabilityBounds.hpp"
 

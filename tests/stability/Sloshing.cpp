@@ -5,9 +5,9 @@
 // (sqrt(2 g 0.3 m) = 2.43 m/s) plus the tank's own speed amplitude A w = 0.26 m/s: in
 // units of sqrt(2 g h), h the still depth 0.12 m, 2 (2.43 + 0.26) / 1.53 = 3.5.
 //
-// Open targets, [!mayfail] (measured 13 December 2026 at these settings): 2 particles leave
-// through the walls and the fastest reaches 5.5 sqrt(2 g h). With the stabilised set
-// (etc/caseDicts/stabilised) nothing is lost and the fastest stays at 0.82 sqrt(2 g h).
+// Open targets, [!mayfail] (measured 13 December 2026 at these settings): 4 particles leave
+// through the walls and the fastest reaches 4.4 sqrt(2 g h). With the stabilised set
+// (etc/caseDicts/stabilised) nothing is lost and the fastest stays at 0.76 sqrt(2 g h).
 
 #include "StabilityBounds.hpp"
 

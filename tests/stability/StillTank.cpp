@@ -7,10 +7,10 @@
 //
 // With the paper's schemes, as committed, the rest is an open target, [!mayfail]: the tank
 // starts to slosh within 0.5 s (docs/solver.md, "Still-tank investigation"). Measured 13
-// December 2026 at these settings: 3.9 m/s (bound 0.042 m/s), energy +21 %, 30 surface
+// December 2026 at these settings: 2.9 m/s (bound 0.042 m/s), energy +18 %, 31 surface
 // particles deep inside, mean density error 1.2 %. The stabilised set (etc/caseDicts/
-// stabilised) meets the energy, surface and density bounds (+0.24 %, none deep, 0.66 %);
-// its speed, 0.079 m/s at the worst step, stays an open target.
+// stabilised) meets every bound: 6 mm/s in the first steps, below 0.5 mm/s after 0.2 s,
+// energy +0.04 %, none deep, density error 0.22 %.
 
 #include "StabilityBounds.hpp"
 
@@ -58,20 +58,13 @@ TEST_CASE("still water stays at rest with a level surface (open target)",
     checkLevelSurface(run);
 }
 
-TEST_CASE("still water, stabilised set: stable, nothing lost, level surface, n near n0",
+TEST_CASE("still water, stabilised set: stable, nothing lost, at rest, level surface, n near n0",
           "[stability][stillTank][stabilised]")
 {
     const auto& run = stillTank("stabilised");
     test::checkStableRun(run);
     test::checkNoParticleLost(run);
-    checkLevelSurface(run);
-}
-
-TEST_CASE("still water, stabilised set: at rest (open target)",
-          "[stability][stillTank][stabilised][!mayfail]")
-{
-    const auto& run = stillTank("stabilised");
-    REQUIRE(!run.columns.empty());
     INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound(run) << " m/s");
     CHECK(run.max("maxSpeed") <= speedBound(run));
+    checkLevelSurface(run);
 }
