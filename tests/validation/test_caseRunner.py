@@ -51,6 +51,15 @@ class Changes(unittest.TestCase):
         self.write("endTime 2;\n")
         self.assertNotEqual(caseRunner.inputs_digest(self.folder.name), before)
 
+    def test_an_edited_setting_set_changes_the_settings_digest(self):
+        os.makedirs(os.path.join(self.folder.name, "caseDicts", "stabilised"))
+        self.path = os.path.join(self.folder.name, "caseDicts", "stabilised", "mpsSchemes")
+        self.write("gradientCorrection yes;\n")
+        before = caseRunner.settings_digest(self.folder.name)
+        self.assertEqual(caseRunner.settings_digest(self.folder.name), before)
+        self.write("gradientCorrection no;\n")
+        self.assertNotEqual(caseRunner.settings_digest(self.folder.name), before)
+
     def test_model_is_taken_off_the_list(self):
         self.assertEqual(variants.without_model("shifting")(MODELS),
                          MODELS.replace("(gravity collision shifting)", "(gravity collision)"))

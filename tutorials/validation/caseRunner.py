@@ -123,19 +123,30 @@ def _fingerprint(changes):
     return {name: describe(change) for name, change in changes.items()}
 
 
-def inputs_digest(tutorial):
-    """SHA-1 of the tutorial's system/ and constant/ files (constant/lattice aside): an
-    edited tutorial is solved again instead of reused."""
+def _tree_digest(base, parts, skip=()):
+    """SHA-1 of the names and contents of the files under base/<part> for each part."""
     digest = hashlib.sha1()
-    for part in ("system", "constant"):
-        for root, folders, files in os.walk(os.path.join(tutorial, part)):
+    for part in parts:
+        for root, folders, files in os.walk(os.path.join(base, part)):
             folders.sort()
-            for name in sorted(set(files) - {"lattice"}):
+            for name in sorted(set(files) - set(skip)):
                 path = os.path.join(root, name)
-                digest.update(os.path.relpath(path, tutorial).encode())
+                digest.update(os.path.relpath(path, base).encode())
                 with open(path, "rb") as stream:
                     digest.update(stream.read())
     return digest.hexdigest()
+
+
+def inputs_digest(tutorial):
+    """SHA-1 of the tutorial's system/ and constant/ files (constant/lattice aside): an
+    edited tutorial is solved again instead of reused."""
+    return _tree_digest(tutorial, ("system", "constant"), skip=("lattice",))
+
+
+def settings_digest(etc=os.path.join(PROJECT_DIR, "etc")):
+    """SHA-1 of the setting sets a case may #includeEtc (etc/caseDicts): an edited set
+    solves its users again."""
+    return _tree_digest(etc, ("caseDicts",))
 
 
 def tool_stamps(tools):
@@ -156,7 +167,7 @@ def run_case(tutorial, folder, changes, tools=("mpsGenerate", "mpsSolve"), reuse
     inputs, changes and tool binaries is there already (and `reuse`); returns the folder."""
     record = os.path.join(folder, "run.json")
     wanted = {"tutorial": os.path.abspath(tutorial), "inputs": inputs_digest(tutorial),
-              "changes": _fingerprint(changes), "tools": tool_stamps(tools)}
+              "settings": settings_digest(), "changes": _fingerprint(changes), "tools": tool_stamps(tools)}
     if reuse and os.path.isfile(record):
         with open(record) as stream:
             if json.load(stream) == wanted:
