@@ -11,7 +11,8 @@
 //
 // Usage
 //     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]
-//     settings: paper numberDensitySurface stabilised laplacian2.1 tolerance1e-6 (default all)
+//     settings: paper numberDensitySurface stabilised laplacian2.1 tolerance1e-6 dummyWalls
+//               dummyWallsPCG dummyWallsCHOLMOD (default all)
 
 #include "TankCase.hpp"
 
@@ -31,17 +32,24 @@ struct Setting {
     const char* schemes;   // appended to system/mpsSchemes
     const char* models;    // appended to constant/mpsModels
     const char* tolerance; // of the pressure solve
+    const char* solver = "solver BiCGSTAB; preconditioner diagonal;";
 };
+
+constexpr const char* dummyWalls = "wallBoundary dummyParticles;\n";
 
 const Setting settings[] = {
     {"paper", "the paper's schemes (the solver's defaults)", "", "", "1e-8"},
-    {"numberDensitySurface", "freeSurface numberDensity (the dam-break tutorials')",
-     "freeSurface numberDensity;\n", "", "1e-8"},
+    {"numberDensitySurface", "freeSurface numberDensity", "freeSurface numberDensity;\n", "", "1e-8"},
     {"stabilised", "etc/caseDicts/stabilised",
      "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n",
      "#includeEtc \"caseDicts/stabilised/mpsModels\"\n", "1e-8"},
     {"laplacian2.1", "a 2.1 l0 Laplacian instead of 4 l0", "supportRadii { laplacian 2.1; }\n", "", "1e-8"},
     {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "1e-6"},
+    {"dummyWalls", "wallBoundary dummyParticles (the damBreak tutorial's), BiCGSTAB", dummyWalls, "", "1e-8"},
+    {"dummyWallsPCG", "dummyParticles walls, conjugate gradients (diagonal)", dummyWalls, "",
+     "1e-8", "solver PCG; preconditioner diagonal;"},
+    {"dummyWallsCHOLMOD", "dummyParticles walls, direct Cholesky (CHOLMOD)", dummyWalls, "", "1e-8",
+     "solver CHOLMOD;"},
 };
 
 struct Measured {
@@ -65,7 +73,8 @@ Measured run(const Setting& setting, const std::string& endTime, const std::stri
     files.text["system/controlDict"] += "endTime " + endTime + ";\nwriteInterval 1000;\n";
     files.text["system/mpsSchemes"] = "neighbourSearch " + search + ";\n" + setting.schemes;
     files.text["constant/mpsModels"] += setting.models;
-    files.text["system/mpsSolution"] += "pressure { tolerance " + std::string(setting.tolerance) + "; }\n";
+    files.text["system/mpsSolution"] =
+        "pressure { " + std::string(setting.solver) + " tolerance " + setting.tolerance + "; maxIter 2000; }\n";
     files.write(root, mps::test::makeTank(spec));
 
     std::ostringstream log;  // the per-step lines are not part of the measurement's output

@@ -60,6 +60,39 @@ private:
     Eigen::BiCGSTAB<SparseMatrix, Preconditioner> solver_;
 };
 
+// Conjugate gradients on -A, which is symmetric positive definite when A is symmetric.
+template <class Preconditioner> class ConjugateGradientSolver final : public PressureSolver {
+public:
+    ConjugateGradientSolver(const PressureSolverSettings& settings, std::string preconditionerName)
+        : preconditionerName_(std::move(preconditionerName))
+    {
+        solver_.setTolerance(settings.tolerance);
+        solver_.setMaxIterations(settings.maxIter);
+    }
+
+    SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x) override
+    {
+        Eigen::setNbThreads(A.rows() >= parallelThreshold ? 0 : 1);  // as BiCGSTAB
+        negated_ = -A;
+        solver_.compute(negated_);
+        if (solver_.info() != Eigen::Success) {
+            return {0, relativeResidual(A, b, x), false};
+        }
+        x = solver_.solveWithGuess(DenseVector(-b), x);
+        const scalar residual = relativeResidual(A, b, x);
+        return {static_cast<int>(solver_.iterations()), residual,
+                solver_.info() == Eigen::Success && x.allFinite()};
+    }
+
+    bool needsSymmetricMatrix() const override { return true; }
+    std::string description() const override { return "PCG (" + preconditionerName_ + ")"; }
+
+private:
+    std::string preconditionerName_;
+    SparseMatrix negated_;
+    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner> solver_;
+};
+
 template <class Factorisation> class DirectSolver final : public PressureSolver {
 public:
     DirectSolver(std::string name, bool negate) : name_(std::move(name)), negate_(negate)
@@ -104,7 +137,14 @@ PressureSolverSettings PressureSolverSettings::read(const Dictionary& mpsSolutio
         throw dict.error("solver", "unknown pressure solver '" + s.solver +
                                        "'; valid solvers: " + joined(valid));
     }
-    s.preconditioner = dict.getWord("preconditioner", {"none", "diagonal", "ILUT"}, "diagonal");
+    s.preconditioner =
+        dict.getWord("preconditioner", {"none", "diagonal", "ILUT", "incompleteCholesky"}, "diagonal");
+    const bool cholesky = s.preconditioner == "incompleteCholesky";
+    if ((s.solver == "PCG" && s.preconditioner == "ILUT") || (s.solver == "BiCGSTAB" && cholesky)) {
+        throw dict.error("preconditioner", "preconditioner " + s.preconditioner + " does not go with solver " +
+                                               s.solver + " (BiCGSTAB: none diagonal ILUT; PCG: none "
+                                               "diagonal incompleteCholesky)");
+    }
     s.dropTolerance = dict.getOrDefault<scalar>("dropTolerance", s.dropTolerance);
     s.fillFactor = dict.getOrDefault<int>("fillFactor", s.fillFactor);
     s.tolerance = dict.getOrDefault<scalar>("tolerance", s.tolerance);
@@ -125,7 +165,7 @@ PressureSolverSettings PressureSolverSettings::read(const Dictionary& mpsSolutio
 
 std::vector<std::string> PressureSolver::names()
 {
-    return {"BiCGSTAB", "UMFPACK", "KLU", "CHOLMOD"};
+    return {"BiCGSTAB", "PCG", "UMFPACK", "KLU", "CHOLMOD"};
 }
 
 std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverSettings& settings)
@@ -140,6 +180,17 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverSettings
         }
         return std::make_unique<BiCGSTABSolver<Eigen::DiagonalPreconditioner<scalar>>>(settings,
                                                                                      "diagonal");
+    }
+    if (settings.solver == "PCG") {
+        if (settings.preconditioner == "none") {
+            return std::make_unique<ConjugateGradientSolver<Eigen::IdentityPreconditioner>>(settings, "none");
+        }
+        if (settings.preconditioner == "incompleteCholesky") {
+            return std::make_unique<ConjugateGradientSolver<Eigen::IncompleteCholesky<scalar>>>(
+                settings, "incompleteCholesky");
+        }
+        return std::make_unique<ConjugateGradientSolver<Eigen::DiagonalPreconditioner<scalar>>>(settings,
+                                                                                              "diagonal");
     }
     if (settings.solver == "UMFPACK") {
         return std::make_unique<DirectSolver<Eigen::UmfPackLU<ColumnMatrix>>>("UMFPACK", false);

@@ -5,6 +5,13 @@
 //       BiCGSTAB  Eigen's stabilised bi-conjugate gradients, for the non-symmetric matrix
 //                 the Neumann walls give; preconditioner none | diagonal | ILUT
 //                 (Eigen's IncompleteLUT, with dropTolerance and fillFactor)
+//       PCG       Eigen's conjugate gradients on -A, only for a symmetric matrix
+//                 (`wallBoundary dummyParticles;`); preconditioner none | diagonal |
+//                 incompleteCholesky. One matrix product an iteration against BiCGSTAB's
+//                 two: on the 7200-particle dam break the diagonal PCG solve takes 0.7 of
+//                 BiCGSTAB's time (benchmarkDamBreak dummyWalls dummyWallsPCG), the
+//                 incomplete Cholesky one 1.4 (its factorisation, every step, costs more
+//                 than the iterations it saves)
 //       UMFPACK   SuiteSparse's multifrontal LU (direct, any matrix)
 //       KLU       SuiteSparse's sparse LU for circuit-like matrices (direct, any matrix)
 //       CHOLMOD   SuiteSparse's supernodal Cholesky of -A: only for a symmetric matrix,
@@ -15,8 +22,8 @@
 // Usage (system/mpsSolution)
 //     pressure
 //     {
-//         solver          BiCGSTAB;   // BiCGSTAB | UMFPACK | KLU | CHOLMOD
-//         preconditioner  diagonal;   // none | diagonal | ILUT   (BiCGSTAB only)
+//         solver          BiCGSTAB;   // BiCGSTAB | PCG | UMFPACK | KLU | CHOLMOD
+//         preconditioner  diagonal;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky (PCG)
 //         dropTolerance   1e-4;       // ILUT only
 //         fillFactor      10;         // ILUT only
 //         tolerance       1e-8;

@@ -56,10 +56,12 @@ struct Column {
     }
 };
 
-DenseVector solveWith(const std::string& solver, const PressureSystem& system)
+DenseVector solveWith(const std::string& solver, const PressureSystem& system,
+                      const std::string& preconditioner = "diagonal")
 {
     PressureSolverSettings settings;
     settings.solver = solver;
+    settings.preconditioner = preconditioner;
     settings.tolerance = 1e-12;
     DenseVector x = DenseVector::Zero(static_cast<Eigen::Index>(system.size()));
     const SolveResult result = PressureSolver::New(settings)->solve(system.matrix, system.source, x);
@@ -107,6 +109,10 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     }
     const DenseVector lu = solveWith("UMFPACK", standard);
     CHECK((solveWith("CHOLMOD", standard) - lu).norm() < 1e-9 * lu.norm());
+    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky"}) {
+        INFO("PCG (" << preconditioner << ")");
+        CHECK((solveWith("PCG", standard, preconditioner) - lu).norm() < 1e-7 * lu.norm());
+    }
 
     // A Neumann wall has p_w - p_f = rho g l0 with f the fluid particle right above.
     std::vector<scalar> p(column.x.size());
@@ -120,10 +126,21 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
 
 TEST_CASE("an unknown pressure solver lists the valid ones", "[pressure]")
 {
-    const Dictionary dict = Dictionary::parse("pressure { solver PCG; }", "mpsSolution");
+    const Dictionary dict = Dictionary::parse("pressure { solver GMRES; }", "mpsSolution");
     CHECK_THROWS_WITH(PressureSolverSettings::read(dict),
-                      Catch::Contains("unknown pressure solver 'PCG'") &&
-                          Catch::Contains("BiCGSTAB UMFPACK KLU CHOLMOD"));
+                      Catch::Contains("unknown pressure solver 'GMRES'") &&
+                          Catch::Contains("BiCGSTAB PCG UMFPACK KLU CHOLMOD"));
+}
+
+TEST_CASE("a preconditioner of the other iterative solver is refused", "[pressure]")
+{
+    const Dictionary pcg = Dictionary::parse("pressure { solver PCG; preconditioner ILUT; }", "mpsSolution");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(pcg),
+                      Catch::Contains("preconditioner ILUT does not go with solver PCG"));
+    const Dictionary bicgstab =
+        Dictionary::parse("pressure { solver BiCGSTAB; preconditioner incompleteCholesky; }", "mpsSolution");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(bicgstab),
+                      Catch::Contains("preconditioner incompleteCholesky does not go with solver BiCGSTAB"));
 }
 
 TEST_CASE("the error-compensating source pushes n back towards n0", "[pressure][ecs]")

@@ -56,14 +56,16 @@ TEST_CASE("an unknown pressure solver lists the valid solvers", "[solver][bad]")
 {
     expectFailure("solver", [](test::CaseFiles& f) {
         f.text["system/mpsSolution"] = "pressure { solver GMRES; }\n";
-    }, "unknown pressure solver 'GMRES'; valid solvers: BiCGSTAB UMFPACK KLU CHOLMOD");
+    }, "unknown pressure solver 'GMRES'; valid solvers: BiCGSTAB PCG UMFPACK KLU CHOLMOD");
 }
 
-TEST_CASE("CHOLMOD is refused for the non-symmetric Neumann wall matrix", "[solver][bad]")
+TEST_CASE("CHOLMOD and PCG are refused for the non-symmetric Neumann wall matrix", "[solver][bad]")
 {
-    expectFailure("cholmod", [](test::CaseFiles& f) {
-        f.text["system/mpsSolution"] = "pressure { solver CHOLMOD; }\n";
-    }, "needs a symmetric matrix");
+    for (const std::string solver : {"CHOLMOD", "PCG"}) {
+        expectFailure("symmetric" + solver, [&](test::CaseFiles& f) {
+            f.text["system/mpsSolution"] = "pressure { solver " + solver + "; }\n";
+        }, "pressure solver " + solver + " needs a symmetric matrix");
+    }
 }
 
 TEST_CASE("maxDeltaT must be positive", "[solver][bad]")

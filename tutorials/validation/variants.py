@@ -43,10 +43,12 @@ def appended(text):
 
 
 # The stabilised set of etc/caseDicts/stabilised (docs/solver.md, "Two sets of settings"),
-# included last so that it wins over the tutorial's own entries.
+# included last so that it wins over the tutorial's own entries. Its Neumann walls make the
+# matrix non-symmetric: BiCGSTAB instead of a tutorial's PCG.
 STABILISED = {
     "system/mpsSchemes": appended('#includeEtc "caseDicts/stabilised/mpsSchemes"\n'),
     "constant/mpsModels": appended('#includeEtc "caseDicts/stabilised/mpsModels"\n'),
+    "system/mpsSolution": {"solver": "BiCGSTAB"},
 }
 
 
