@@ -16,6 +16,8 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -111,9 +113,27 @@ struct CaseFiles {
     }
 };
 
+// A case folder of this process under the system's temporary folder, removed when the
+// program ends unless MPS_KEEP_RUNS is set (to look at a failing run).
 inline std::filesystem::path scratchCase(const std::string& name)
 {
-    return std::filesystem::temp_directory_path() / ("mps-test-solver-" + std::to_string(::getpid()) + "-" + name);
+    struct Removal {
+        std::vector<std::filesystem::path> roots;
+        ~Removal()
+        {
+            if (std::getenv("MPS_KEEP_RUNS")) {
+                return;
+            }
+            std::error_code ignored;
+            for (const auto& root : roots) {
+                std::filesystem::remove_all(root, ignored);
+            }
+        }
+    };
+    static Removal removal;
+    auto root = std::filesystem::temp_directory_path() / ("mps-test-solver-" + std::to_string(::getpid()) + "-" + name);
+    removal.roots.push_back(root);
+    return root;
 }
 
 struct RunResult {
