@@ -8,6 +8,7 @@
 #include <Eigen/UmfPackSupport>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace mps {
 
@@ -24,13 +25,16 @@ std::string joined(const std::vector<std::string>& names)
     return text;
 }
 
-template <class Preconditioner> class BiCGSTABSolver final : public PressureSolver {
+// An Eigen Krylov solver, warm-started. `negate`: it works on -A (conjugate gradients need a
+// positive definite matrix; the pressure matrix is negative definite).
+template <class Solver> class IterativeSolver final : public PressureSolver {
 public:
-    BiCGSTABSolver(const PressureSolverSettings& settings, std::string preconditionerName)
-        : preconditionerName_(std::move(preconditionerName))
+    IterativeSolver(const PressureSolverSettings& settings, std::string name, bool negate)
+        : description_(name + " (" + settings.preconditioner + ")"), negate_(negate)
     {
         solver_.setTolerance(settings.tolerance);
         solver_.setMaxIterations(settings.maxIter);
+        using Preconditioner = std::remove_reference_t<decltype(solver_.preconditioner())>;
         if constexpr (std::is_same_v<Preconditioner, Eigen::IncompleteLUT<scalar, int>>) {
             solver_.preconditioner().setDroptol(settings.dropTolerance);
             solver_.preconditioner().setFillfactor(settings.fillFactor);
@@ -43,55 +47,32 @@ public:
         // barriers cost more than they save (measured on the 7200-particle dam break on two
         // shared cores: the solve took 17x longer on two threads than on one).
         Eigen::setNbThreads(A.rows() >= parallelThreshold ? 0 : 1);
-        solver_.compute(A);
+        if (negate_) {
+            negated_ = -A;
+        }
+        solver_.compute(negate_ ? negated_ : A);
         if (solver_.info() != Eigen::Success) {
             return {0, relativeResidual(A, b, x), false};
         }
-        x = solver_.solveWithGuess(b, x);
+        x = solver_.solveWithGuess(negate_ ? DenseVector(-b) : b, x);
         const scalar residual = relativeResidual(A, b, x);
         return {static_cast<int>(solver_.iterations()), residual,
                 solver_.info() == Eigen::Success && x.allFinite()};
     }
 
-    std::string description() const override { return "BiCGSTAB (" + preconditionerName_ + ")"; }
+    bool needsSymmetricMatrix() const override { return negate_; }
+    std::string description() const override { return description_; }
 
 private:
-    std::string preconditionerName_;
-    Eigen::BiCGSTAB<SparseMatrix, Preconditioner> solver_;
-};
-
-// Conjugate gradients on -A, which is symmetric positive definite when A is symmetric.
-template <class Preconditioner> class ConjugateGradientSolver final : public PressureSolver {
-public:
-    ConjugateGradientSolver(const PressureSolverSettings& settings, std::string preconditionerName)
-        : preconditionerName_(std::move(preconditionerName))
-    {
-        solver_.setTolerance(settings.tolerance);
-        solver_.setMaxIterations(settings.maxIter);
-    }
-
-    SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x) override
-    {
-        Eigen::setNbThreads(A.rows() >= parallelThreshold ? 0 : 1);  // as BiCGSTAB
-        negated_ = -A;
-        solver_.compute(negated_);
-        if (solver_.info() != Eigen::Success) {
-            return {0, relativeResidual(A, b, x), false};
-        }
-        x = solver_.solveWithGuess(DenseVector(-b), x);
-        const scalar residual = relativeResidual(A, b, x);
-        return {static_cast<int>(solver_.iterations()), residual,
-                solver_.info() == Eigen::Success && x.allFinite()};
-    }
-
-    bool needsSymmetricMatrix() const override { return true; }
-    std::string description() const override { return "PCG (" + preconditionerName_ + ")"; }
-
-private:
-    std::string preconditionerName_;
+    std::string description_;
+    bool negate_;
     SparseMatrix negated_;
-    Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner> solver_;
+    Solver solver_;
 };
+
+template <class Preconditioner> using BiCGSTAB = IterativeSolver<Eigen::BiCGSTAB<SparseMatrix, Preconditioner>>;
+template <class Preconditioner>
+using ConjugateGradient = IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner>>;
 
 template <class Factorisation> class DirectSolver final : public PressureSolver {
 public:
@@ -172,25 +153,21 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverSettings
 {
     if (settings.solver == "BiCGSTAB") {
         if (settings.preconditioner == "none") {
-            return std::make_unique<BiCGSTABSolver<Eigen::IdentityPreconditioner>>(settings, "none");
+            return std::make_unique<BiCGSTAB<Eigen::IdentityPreconditioner>>(settings, "BiCGSTAB", false);
         }
         if (settings.preconditioner == "ILUT") {
-            return std::make_unique<BiCGSTABSolver<Eigen::IncompleteLUT<scalar, int>>>(settings,
-                                                                                     "ILUT");
+            return std::make_unique<BiCGSTAB<Eigen::IncompleteLUT<scalar, int>>>(settings, "BiCGSTAB", false);
         }
-        return std::make_unique<BiCGSTABSolver<Eigen::DiagonalPreconditioner<scalar>>>(settings,
-                                                                                     "diagonal");
+        return std::make_unique<BiCGSTAB<Eigen::DiagonalPreconditioner<scalar>>>(settings, "BiCGSTAB", false);
     }
     if (settings.solver == "PCG") {
         if (settings.preconditioner == "none") {
-            return std::make_unique<ConjugateGradientSolver<Eigen::IdentityPreconditioner>>(settings, "none");
+            return std::make_unique<ConjugateGradient<Eigen::IdentityPreconditioner>>(settings, "PCG", true);
         }
         if (settings.preconditioner == "incompleteCholesky") {
-            return std::make_unique<ConjugateGradientSolver<Eigen::IncompleteCholesky<scalar>>>(
-                settings, "incompleteCholesky");
+            return std::make_unique<ConjugateGradient<Eigen::IncompleteCholesky<scalar>>>(settings, "PCG", true);
         }
-        return std::make_unique<ConjugateGradientSolver<Eigen::DiagonalPreconditioner<scalar>>>(settings,
-                                                                                              "diagonal");
+        return std::make_unique<ConjugateGradient<Eigen::DiagonalPreconditioner<scalar>>>(settings, "PCG", true);
     }
     if (settings.solver == "UMFPACK") {
         return std::make_unique<DirectSolver<Eigen::UmfPackLU<ColumnMatrix>>>("UMFPACK", false);

@@ -22,6 +22,19 @@ struct Block {
     std::vector<std::uint8_t> all = test::allOf(x.size());
 };
 
+constexpr scalar rhoG = 9810;
+
+// Hydrostatic pressure rho g (y_top - y), zero on the block's top row.
+std::vector<scalar> hydrostaticPressure(const std::vector<Vector>& x)
+{
+    const scalar top = x.back().y();
+    std::vector<scalar> p(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        p[i] = rhoG * (top - x[i].y());
+    }
+    return p;
+}
+
 } // namespace
 
 TEST_CASE("n0 and lambda of the 2D lattice match the published values", "[kernel]")
@@ -79,13 +92,8 @@ TEST_CASE("the corrective matrix makes the gradient exact on a one-sided neighbo
 {
     const Block block;
     const auto& [l0, x, kernel, list, all] = block;
-    // Hydrostatic pressure, zero on the top row: the top row's neighbours all lie below it.
-    const scalar rhoG = 9810;
-    const scalar top = x.back().y();
-    std::vector<scalar> p(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        p[i] = rhoG * (top - x[i].y());
-    }
+    // Zero on the top row, whose neighbours all lie below it.
+    const std::vector<scalar> p = hydrostaticPressure(x);
     const std::size_t surface = 14 * 15 + 7;
     const std::size_t corner = 14 * 15;
     std::vector<Vector> grad(x.size());
@@ -114,12 +122,7 @@ TEST_CASE("the hydrostatic minimum-pressure gradient leaves water at rest alone 
 {
     const Block block;
     const auto& [l0, x, kernel, list, all] = block;
-    const scalar rhoG = 9810;
-    const scalar top = x.back().y();
-    std::vector<scalar> p(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        p[i] = rhoG * (top - x[i].y());
-    }
+    const std::vector<scalar> p = hydrostaticPressure(x);
     const GradientForm hydrostatic{GradientScheme::hydrostaticMinimumPressure, true, rhoG};
     const GradientForm minimum{GradientScheme::minimumPressure, true};
     std::vector<Vector> grad(x.size());
