@@ -106,23 +106,56 @@ TEST_CASE("shifting pushes close particles apart by (r0 - r)/2 each, walls stay"
     CHECK(q.position()[1].x() == 0.5);
 }
 
-TEST_CASE("shifting leaves velocities alone unless correctVelocity asks for dr/dt", "[models][shifting]")
+TEST_CASE("shifting leaves velocities alone, adds dr/dt, or takes away the approach speed",
+          "[models][shifting]")
 {
     const Case dummyCase(std::filesystem::temp_directory_path());
     const scalar dt = 0.01;
-    for (const bool correct : {false, true}) {
-        const Dictionary coeffs = Dictionary::parse(
-            std::string("r0 0.99; correctVelocity ") + (correct ? "yes;" : "no;"), "shiftingCoeffs");
+    const auto shifted = [&](const std::string& velocity, ParticleFields p) {
+        const Dictionary coeffs = Dictionary::parse("r0 0.99; velocity " + velocity + ";", "shiftingCoeffs");
         Shifting shifting(ModelSetup{dummyCase, coeffs, kernel});
-        ParticleFields p = twoParticles(Vector(0.5, 0, 0), Vector(0, 1, 0), Vector::Zero(), 0);
         const NeighbourList list = test::bruteForceNeighbours(p.position(), 4.0);
         StepContext context{kernel, p, list, 0, dt, 0};
         shifting.shift(context);
-        // The shift of particle 0 is -(0.99 - 0.5)/2 = -0.245 along x.
-        CHECK(p.U()[0].x() == Approx(correct ? -0.245 / dt : 0).margin(1e-12));
+        return p;
+    };
+    // Two fluid particles 0.5 apart: the shift of particle 0 is -(0.99 - 0.5)/2 = -0.245 along x.
+    const ParticleFields pair = twoParticles(Vector(0.5, 0, 0), Vector(0, 1, 0), Vector::Zero(), 0);
+    for (const std::string velocity : {"unchanged", "displacement"}) {
+        const ParticleFields p = shifted(velocity, pair);
+        const bool displaced = velocity == "displacement";
+        CHECK(p.position()[0].x() == Approx(-0.245));
+        CHECK(p.U()[0].x() == Approx(displaced ? -0.245 / dt : 0).margin(1e-12));
         CHECK(p.U()[0].y() == Approx(1));
-        CHECK(p.U()[1].x() == Approx(correct ? 0.245 / dt : 0).margin(1e-12));
+        CHECK(p.U()[1].x() == Approx(displaced ? 0.245 / dt : 0).margin(1e-12));
     }
+
+    // approach: closing at 2 along the line of centres, the pair loses it, half each, and
+    // keeps its momentum and its motion across the line; a separating pair keeps its speed.
+    const ParticleFields closing = shifted("approach", twoParticles(Vector(0.5, 0, 0), Vector(1, 1, 0),
+                                                                    Vector(-1, 0, 0), 0));
+    CHECK(closing.U()[0].x() == Approx(0).margin(1e-12));
+    CHECK(closing.U()[1].x() == Approx(0).margin(1e-12));
+    CHECK(closing.U()[0].y() == Approx(1));
+    const ParticleFields opening = shifted("approach", twoParticles(Vector(0.5, 0, 0), Vector(-1, 0, 0),
+                                                                    Vector(1, 0, 0), 0));
+    CHECK(opening.U()[0].x() == Approx(-1));
+    CHECK(opening.U()[1].x() == Approx(1));
+    // Against a wall particle the fluid particle takes the whole change, at most (r0 - r)/dt:
+    // 100 m/s into a wall 0.9 away leaves 100 - 0.09 / 0.01 = 91.
+    const ParticleFields wall = shifted("approach", twoParticles(Vector(0.9, 0, 0), Vector(100, 0, 0),
+                                                                 Vector::Zero(), 1));
+    CHECK(wall.U()[0].x() == Approx(91));
+    CHECK(wall.U()[1].x() == 0);
+    CHECK(wall.position()[1].x() == 0.9);
+}
+
+TEST_CASE("an unknown shifting velocity treatment lists the valid ones", "[models][shifting]")
+{
+    const Case dummyCase(std::filesystem::temp_directory_path());
+    const Dictionary coeffs = Dictionary::parse("velocity remap;", "shiftingCoeffs");
+    CHECK_THROWS_WITH(Shifting(ModelSetup{dummyCase, coeffs, kernel}),
+                      Catch::Contains("remap") && Catch::Contains("unchanged") && Catch::Contains("approach"));
 }
 
 TEST_CASE("frame acceleration from a sine and from a table of the same motion", "[models][frame]")

@@ -8,11 +8,11 @@
 // Open targets, [!mayfail] (measured 13 December 2026 at these settings): when the blocks
 // meet (t = 0.088 s) the pressure throws particles out at 12 U, the energy grows fourfold
 // and 4 particles go through the walls; the drop meets every bound but the energy (+6 % at
-// the impact). With the stabilised set (etc/caseDicts/stabilised) nothing is lost in either
-// and the speeds stay bounded (blocks 1.98 U, drop 1.92 sqrt(2 g H)), but the velocity that
-// set's shifting adds (dr/dt) turns the squeeze of an impact into a rebound: energy +6.4 %
-// (blocks) and +18 % (drop), and the blocks' mean density error reaches 10 %; those stay
-// open targets.
+// the impact). With the stabilised set (etc/caseDicts/stabilised) the drop meets every
+// bound (nothing lost, energy +0.00 %, 0.99 sqrt(2 g H)); the blocks lose nothing, but
+// their energy grows 6.4 % at the impact, their mean density error reaches 7.6 % and their
+// fastest particle 2.27 U: open targets. (Until 18:00 UTC the set's shifting added dr/dt to
+// the velocity and the drop gained 18 %.)
 
 #include "StabilityBounds.hpp"
 
@@ -75,16 +75,11 @@ TEST_CASE("colliding blocks, stabilised set: density, energy and speed (open tar
     test::checkSpeedBound(blocks("stabilised"), 2);
 }
 
-TEST_CASE("drop into a pool, stabilised set: a stable run, nothing lost, bounded speed",
+TEST_CASE("drop into a pool, stabilised set: a stable run, nothing lost, no energy gain, bounded speed",
           "[stability][dropImpact][stabilised]")
 {
     test::checkStableRun(drop("stabilised"));
     test::checkNoParticleLost(drop("stabilised"));
-    test::checkSpeedBound(drop("stabilised"), 2);
-}
-
-TEST_CASE("drop into a pool, stabilised set: no energy gain (open target)",
-          "[stability][dropImpact][stabilised][!mayfail]")
-{
     test::checkNoEnergyGain(drop("stabilised"));
+    test::checkSpeedBound(drop("stabilised"), 2);
 }

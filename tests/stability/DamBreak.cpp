@@ -6,13 +6,12 @@
 // gains sqrt(2 g H), and the factor 2 leaves room for the jets of the impact.
 //
 // With the stabilised set (etc/caseDicts/stabilised) the dam break meets every bound
-// (measured 13 December 2026: nothing lost, energy +0.37 %, 1.20 sqrt(2 g H)) and the wedge
-// all but the speed: nothing lost, +0.37 %, but one particle reaches 2.13 sqrt(2 g H) for a
-// few steps at t = 0.32 s, thrown along the wedge's underside where the surge enters the
-// slot (the same without shifting's velocity: it is the pressure). At full resolution the
-// wedge's fastest particle reaches 2.6 sqrt(2 g H) with either gradient of the set, so the
-// speed stays an open target, [!mayfail]. With the paper's schemes, as committed, these are
-// open targets too: damBreak loses 6 particles, gains 17 % energy and reaches
+// (measured 13 December 2026: nothing lost, energy -0.00 %, 1.17 sqrt(2 g H)) and the wedge
+// does too at this resolution (nothing lost, -0.00 %, 1.41 sqrt(2 g H)); but at full
+// resolution one particle reaches 5.7 sqrt(2 g H) for two steps as the surge meets the tip
+// (2.6 for the rest of the run; 2.6 with the set's earlier shifting velocity too), so the
+// wedge's speed stays an open target, [!mayfail]. With the paper's schemes, as committed,
+// these are open targets too: damBreak loses 6 particles, gains 17 % energy and reaches
 // 3.2 sqrt(2 g H); the wedge case loses none but gains 34 % and reaches 3.7 sqrt(2 g H).
 
 #include "StabilityBounds.hpp"

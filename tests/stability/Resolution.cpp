@@ -9,9 +9,9 @@
 // the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
 // 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
 // have left the domain or outrun 10 sqrt(2 g h) = 34 m/s. With the stabilised set
-// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing; its energy grows 3.4 % and its
-// fastest particle, 1.5 to 2.3 sqrt(2 g H) from one build to the next (round-off decides
-// which splash is fastest; 1.94 now), stays an open target like the energy.
+// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and gains no energy (-0.02 %);
+// its fastest particle, 1.5 to 2.3 sqrt(2 g H) from one build to the next (round-off decides
+// which splash is fastest; 1.82 now, 2.33 at full resolution), stays an open target.
 
 #include "StabilityBounds.hpp"
 
@@ -42,17 +42,17 @@ TEST_CASE("a dam break at maxCo 0.5: nothing lost, no energy gain, bounded speed
     test::checkSpeedBound(fine(), 2);
 }
 
-TEST_CASE("a dam break at maxCo 0.5, stabilised set: stable, nothing lost",
+TEST_CASE("a dam break at maxCo 0.5, stabilised set: stable, nothing lost, no energy gain",
           "[stability][fineResolution][stabilised]")
 {
     test::checkStableRun(fine("stabilised"));
     test::checkNoParticleLost(fine("stabilised"));
+    test::checkNoEnergyGain(fine("stabilised"));
 }
 
-TEST_CASE("a dam break at maxCo 0.5, stabilised set: no energy gain, bounded speed (open target)",
+TEST_CASE("a dam break at maxCo 0.5, stabilised set: bounded speed (open target)",
           "[stability][fineResolution][stabilised][!mayfail]")
 {
-    test::checkNoEnergyGain(fine("stabilised"));
     test::checkSpeedBound(fine("stabilised"), 2);
 }
 

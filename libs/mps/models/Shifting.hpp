@@ -7,22 +7,30 @@
 //     and applied together; pressures are not remapped (the shifts are a small fraction
 //     of l0).
 //
-//     correctVelocity (default no, the paper's) adds dr_i/dt to the velocity, so that the
-//     velocity stays the rate at which the particle moves. Without it a particle whose
-//     pressure force does not balance gravity (the top rows of still water: the one-sided
-//     gradient carries the top row at about 75% of rho g and pushes the second row at about
-//     120%) is held in place by the shifts while its velocity keeps growing, about
-//     0.9 m/s^2 in the test tank, until the rows tear apart. With it the still tank stays
-//     ten times quieter over 1 s, but the coarse dam-break surge arrives late
-//     (t sqrt(g/H) = 3.5 instead of 2.2 to 2.7), hence not the default; see docs/solver.md.
+//     velocity: what the shift does to the velocity.
+//       unchanged     (default, the paper's) nothing.
+//       displacement  u_i += dr_i/dt, so that the velocity stays the rate at which the
+//                     particle moves. Without it a particle whose pressure force does not
+//                     balance gravity is held in place by the shifts while its velocity
+//                     keeps growing until the rows tear apart; but a pair found deep inside
+//                     each other's r0 is thrown apart at (r0 - r)/dt, which turns the
+//                     squeeze of an impact into a rebound (energy gains at impacts) and
+//                     pushes the film arriving at a wall away from it (late impacts).
+//       approach      every pair closer than r0 that is closing loses its approach speed
+//                     along the line of centres, at most (r0 - r)/dt, half to each fluid
+//                     particle, all to the fluid particle at a wall: the shift's pairs stop
+//                     closing in, momentum is kept, and no kinetic energy is added (an
+//                     inelastic contact, never a push). See docs/solver.md.
 //
 // Usage
 //     constant/mpsModels:  models (gravity shifting);
-//                          shiftingCoeffs { r0 0.99; correctVelocity no; }  // r0 in l0
+//                          shiftingCoeffs { r0 0.99; velocity unchanged; }  // r0 in l0
 
 #include "mps/models/ModelTable.hpp"
 
 namespace mps {
+
+enum class ShiftVelocity { unchanged, displacement, approach };
 
 class Shifting final : public Model {
 public:
@@ -34,8 +42,8 @@ public:
 
 private:
     scalar r0_;
-    bool correctVelocity_;
-    std::vector<Vector> change_;
+    ShiftVelocity velocity_;
+    std::vector<Vector> shift_, velocityChange_;
 };
 
 } // namespace mps
