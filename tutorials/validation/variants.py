@@ -71,8 +71,8 @@ VARIANTS = {
                       {"system/mpsSolution": {"tolerance": "1e-4"}}),
     "tolerance1e-6": ("pressure tolerance 1e-6 instead of 1e-8",
                       {"system/mpsSolution": {"tolerance": "1e-6"}}),
-    "stabilised": ("neumannLayers walls, corrected gradient, mixed source (relaxation 0.01), "
-                   "velocity-correcting shifting", STABILISED),
+    "stabilised": ("etc/caseDicts/stabilised: neumannLayers walls, corrected hydrostatic minimum-pressure "
+                   "gradient, mixed source (relaxation 0.01), shifting that stops closing pairs", STABILISED),
     "cellLinked": ("neighbourSearch cellLinked instead of smallCellVerlet",
                    _schemes("neighbourSearch", "cellLinked")),
 }
