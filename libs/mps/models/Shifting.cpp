@@ -63,7 +63,7 @@ void Shifting::shift(StepContext& context)
                 const bool fluidPair = types[j] == fluid;
                 const scalar closing = -(u[i] - (fluidPair ? u[j] : Vector::Zero())).dot(e);
                 if (closing > 0) {
-                    // j, if fluid, takes the other half from the same pair in its own row.
+                    // A fluid j takes the other half when its own loop meets the pair.
                     du += (fluidPair ? 0.5 : 1.0) * std::min(closing, (r0_ - r) / dt) * e;
                 }
             }
