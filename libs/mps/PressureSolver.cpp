@@ -120,8 +120,9 @@ PressureSolverSettings PressureSolverSettings::read(const Dictionary& mpsSolutio
     }
     s.preconditioner =
         dict.getWord("preconditioner", {"none", "diagonal", "ILUT", "incompleteCholesky"}, "diagonal");
-    const bool cholesky = s.preconditioner == "incompleteCholesky";
-    if ((s.solver == "PCG" && s.preconditioner == "ILUT") || (s.solver == "BiCGSTAB" && cholesky)) {
+    const bool mismatched = (s.solver == "PCG" && s.preconditioner == "ILUT") ||
+                            (s.solver == "BiCGSTAB" && s.preconditioner == "incompleteCholesky");
+    if (mismatched) {
         throw dict.error("preconditioner", "preconditioner " + s.preconditioner + " does not go with solver " +
                                                s.solver + " (BiCGSTAB: none diagonal ILUT; PCG: none "
                                                "diagonal incompleteCholesky)");
