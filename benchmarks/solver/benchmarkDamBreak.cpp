@@ -31,6 +31,7 @@ struct Setting {
     const char* what;
     const char* schemes;   // appended to system/mpsSchemes
     const char* models;    // appended to constant/mpsModels
+    const char* control;   // appended to system/controlDict
     const char* tolerance; // of the pressure solve
     const char* solver = "solver BiCGSTAB; preconditioner diagonal;";
 };
@@ -38,17 +39,18 @@ struct Setting {
 constexpr const char* dummyWalls = "wallBoundary dummyParticles;\n";
 
 const Setting settings[] = {
-    {"paper", "the paper's schemes (the solver's defaults)", "", "", "1e-8"},
-    {"numberDensitySurface", "freeSurface numberDensity", "freeSurface numberDensity;\n", "", "1e-8"},
+    {"paper", "the paper's schemes (the solver's defaults)", "", "", "", "1e-8"},
+    {"numberDensitySurface", "freeSurface numberDensity", "freeSurface numberDensity;\n", "", "", "1e-8"},
     {"stabilised", "etc/caseDicts/stabilised",
      "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n",
-     "#includeEtc \"caseDicts/stabilised/mpsModels\"\n", "1e-8"},
-    {"laplacian2.1", "a 2.1 l0 Laplacian instead of 4 l0", "supportRadii { laplacian 2.1; }\n", "", "1e-8"},
-    {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "1e-6"},
-    {"dummyWalls", "wallBoundary dummyParticles (the damBreak tutorial's), BiCGSTAB", dummyWalls, "", "1e-8"},
-    {"dummyWallsPCG", "dummyParticles walls, conjugate gradients (diagonal)", dummyWalls, "",
+     "#includeEtc \"caseDicts/stabilised/mpsModels\"\n",
+     "#includeEtc \"caseDicts/stabilised/controlDict\"\n", "1e-8"},
+    {"laplacian2.1", "a 2.1 l0 Laplacian instead of 4 l0", "supportRadii { laplacian 2.1; }\n", "", "", "1e-8"},
+    {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "", "1e-6"},
+    {"dummyWalls", "wallBoundary dummyParticles (the damBreak tutorial's), BiCGSTAB", dummyWalls, "", "", "1e-8"},
+    {"dummyWallsPCG", "dummyParticles walls, conjugate gradients (diagonal)", dummyWalls, "", "",
      "1e-8", "solver PCG; preconditioner diagonal;"},
-    {"dummyWallsCHOLMOD", "dummyParticles walls, direct Cholesky (CHOLMOD)", dummyWalls, "", "1e-8",
+    {"dummyWallsCHOLMOD", "dummyParticles walls, direct Cholesky (CHOLMOD)", dummyWalls, "", "", "1e-8",
      "solver CHOLMOD;"},
 };
 
@@ -70,7 +72,7 @@ Measured run(const Setting& setting, const std::string& endTime, const std::stri
     const auto root = std::filesystem::temp_directory_path() /
                       ("mps-benchmark-damBreak-" + std::to_string(::getpid()) + "-" + setting.name);
     mps::test::CaseFiles files(spec);
-    files.text["system/controlDict"] += "endTime " + endTime + ";\nwriteInterval 1000;\n";
+    files.text["system/controlDict"] += "endTime " + endTime + ";\nwriteInterval 1000;\n" + setting.control;
     files.text["system/mpsSchemes"] = "neighbourSearch " + search + ";\n" + setting.schemes;
     files.text["constant/mpsModels"] += setting.models;
     files.text["system/mpsSolution"] =

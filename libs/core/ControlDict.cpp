@@ -40,7 +40,7 @@ ControlDict ControlDict::fromDictionary(const Dictionary& dict)
     dict.checkKeywords({"application", "startFrom", "startTime", "stopAt", "endTime", "deltaT",
                         "writeControl", "writeInterval", "purgeWrite", "writeFormat",
                         "writePrecision", "timeFormat", "timePrecision", "adjustTimeStep", "maxCo",
-                        "maxDeltaT", "functions"});
+                        "courantSpeed", "maxDeltaT", "functions"});
     ControlDict control;
 
     const std::string startFrom =
@@ -100,6 +100,9 @@ ControlDict ControlDict::fromDictionary(const Dictionary& dict)
     control.adjustTimeStep = dict.getOrDefault<bool>("adjustTimeStep", false);
     control.maxCo = dict.getOrDefault<scalar>("maxCo", control.maxCo);
     control.maxDeltaT = dict.getOrDefault<scalar>("maxDeltaT", control.maxDeltaT);
+    control.courantSpeed = dict.getWord("courantSpeed", {"particle", "approach"}, "particle") == "approach"
+                               ? CourantSpeed::approach
+                               : CourantSpeed::particle;
     if (control.adjustTimeStep) {
         requirePositive(dict, "maxCo", control.maxCo);
         requirePositive(dict, "maxDeltaT", control.maxDeltaT);

@@ -17,6 +17,7 @@
 //     timePrecision   6;
 //     adjustTimeStep  yes;
 //     maxCo           0.2;
+//     courantSpeed    particle;       // particle | approach: the speed in Co = speed dt / l0
 //     maxDeltaT       0.001;
 //     functions       { }
 
@@ -30,6 +31,9 @@ namespace mps {
 struct ControlDict {
     enum class StartFrom { firstTime, startTime, latestTime };
     enum class WriteControl { timeStep, runTime, adjustableRunTime };
+    // particle: the fastest fluid particle's speed; approach: also the fastest approach of
+    // two neighbours (ApproachSpeed.hpp), up to twice that where fronts meet head-on.
+    enum class CourantSpeed { particle, approach };
 
     StartFrom startFrom = StartFrom::latestTime;
     scalar startTime = 0;
@@ -44,6 +48,7 @@ struct ControlDict {
     int timePrecision = 6;
     bool adjustTimeStep = false;
     scalar maxCo = 1;
+    CourantSpeed courantSpeed = CourantSpeed::particle;
     scalar maxDeltaT = 1e300;
     Dictionary functions;
 

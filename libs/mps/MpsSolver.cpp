@@ -3,12 +3,14 @@
 #include "core/Application.hpp"
 #include "core/TimeFolder.hpp"
 #include "core/TimeName.hpp"
+#include "mps/ApproachSpeed.hpp"
 #include "mps/Correction.hpp"
 #include "mps/DensityErrorCompensation.hpp"
 #include "mps/FreeSurface.hpp"
 #include "mps/Operators.hpp"
 #include "mps/Prediction.hpp"
 #include "mps/Threads.hpp"
+#include "mps/WallNormals.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -208,6 +210,15 @@ void MpsSolver::logSetup()
       << ", neighbourSearch " << schemes_.neighbourSearch << "\n";
     s << "Threads: " << threads_
       << (std::getenv("OMP_NUM_THREADS") ? " (OMP_NUM_THREADS)\n" : " (set OMP_NUM_THREADS for more)\n");
+    if (control_.adjustTimeStep) {
+        s << "Time step: maxCo " << control_.maxCo << " on "
+          << (control_.courantSpeed == ControlDict::CourantSpeed::approach
+                  ? "the fastest particle or approach of two neighbours"
+                  : "the fastest particle")
+          << ", maxDeltaT " << control_.maxDeltaT << "\n";
+    } else {
+        s << "Time step: fixed deltaT " << control_.deltaT << "\n";
+    }
     s << "Runaway limits: maxSpeed " << runaway_.maxSpeed << " m/s, maxLostFraction "
       << runaway_.maxLostFraction << "\n";
     s << "Pressure solver: " << pressureSolver_->description() << ", tolerance "
@@ -254,11 +265,28 @@ scalar MpsSolver::maxFluidSpeed() const
     return std::sqrt(maxSpeed2);
 }
 
-scalar MpsSolver::chooseDeltaT() const
+scalar MpsSolver::courantSpeed() const
+{
+    const scalar speed = maxFluidSpeed();
+    const NeighbourList& list = currentNeighbours();
+    // The first step has no neighbour list yet; the masks are those of the last step.
+    if (control_.courantSpeed == ControlDict::CourantSpeed::particle || list.particleCount() != particles_.size() ||
+        fluidMask_.size() != particles_.size()) {
+        return speed;
+    }
+    return std::max(speed, maxApproachSpeed(list, particles_.position(), particles_.U(), fluidMask_,
+                                            kernel_.reNumberDensity));
+}
+
+const NeighbourList& MpsSolver::currentNeighbours() const
+{
+    return compactedList_ ? *compactedList_ : search_->neighbours();
+}
+
+scalar MpsSolver::chooseDeltaT(scalar speed) const
 {
     scalar dt = control_.deltaT;
     if (control_.adjustTimeStep) {
-        const scalar speed = maxFluidSpeed();
         dt = control_.maxDeltaT;
         if (speed > 0) {
             dt = std::min(dt, control_.maxCo * kernel_.l0 / speed);
@@ -355,8 +383,7 @@ void MpsSolver::removeEscapedParticles()
         logWarning(std::to_string(count) + " particles left the domain or ran away in this step");
     }
     removed_ += static_cast<label>(count);
-    const NeighbourList& list = compactedList_ ? *compactedList_ : search_->neighbours();
-    compactedList_ = compacted(list, remove);
+    compactedList_ = compacted(currentNeighbours(), remove);
     particles_.removeIf(remove);
     eraseRemoved(freeSurface_, remove);
     eraseRemoved(nStar_, remove);
@@ -445,10 +472,16 @@ void MpsSolver::advance(scalar dt)
                        velocityDivergence_);
             velocityDivergence = velocityDivergence_;
         }
+        const bool projectionWalls = schemes_.divergenceSource && hasNeumannWalls(schemes_.wallBoundary);
+        if (projectionWalls) {
+            wallNormals(list, particles_.position(), particles_.type(), kernel_.l0, wallNormals_);
+        }
         const PressureEquationInput input{list, particles_.position(), particles_.type(), nStar_,
                                           freeSurface_, compensation, velocityDivergence,
                                           schemes_.divergenceSource ? std::span<const Vector>(particles_.U())
                                                                     : std::span<const Vector>(),
+                                          projectionWalls ? std::span<const Vector>(wallNormals_)
+                                                          : std::span<const Vector>(),
                                           rho_, dt,
                                           schemes_.sourceRelaxation, schemes_.compressibility,
                                           bodyForce - wallAcceleration_};
@@ -536,8 +569,7 @@ void MpsSolver::checkRunaway() const
 
 SolverState MpsSolver::state() const
 {
-    const NeighbourList& list = compactedList_ ? *compactedList_ : search_->neighbours();
-    return SolverState{case_, kernel_, time_, step_, deltaT_, particles_, list, nStar_,
+    return SolverState{case_, kernel_, time_, step_, deltaT_, particles_, currentNeighbours(), nStar_,
                        freeSurface_, lastSolve_.iterations, lastSolve_.converged, removed_};
 }
 
@@ -575,7 +607,8 @@ RunSummary MpsSolver::run()
     }
     label stepsSinceWrite = 0;
     while (time_ < control_.endTime - endTolerance) {
-        const scalar dt = chooseDeltaT();
+        const scalar speed = courantSpeed();
+        const scalar dt = chooseDeltaT(speed);
         if (dt < 1e-6 * (control_.adjustTimeStep ? control_.maxDeltaT : control_.deltaT)) {
             std::ostringstream s;
             s << "time step collapsed to " << dt << " s at time " << time_ << ", step " << step_ + 1
@@ -627,7 +660,7 @@ RunSummary MpsSolver::run()
         std::snprintf(line, sizeof line,
                       "Time = %-12.6g deltaT = %-10.4g Co = %-8.3g p: %d iterations, residual "
                       "%.3g  freeSurface = %zu\n",
-                      time_, dt, maxFluidSpeed() * dt / kernel_.l0, lastSolve_.iterations,
+                      time_, dt, speed * dt / kernel_.l0, lastSolve_.iterations,
                       lastSolve_.residual, freeSurfaceCount_);
         log_ << line;
         if (writeNow || atEnd) {

@@ -74,8 +74,12 @@ public:
 private:
     void readStartTime();
     void logSetup();
-    scalar chooseDeltaT() const;
+    // The step for the speed of the Courant number (courantSpeed of system/controlDict).
+    scalar chooseDeltaT(scalar speed) const;
+    scalar courantSpeed() const;
     scalar maxFluidSpeed() const;
+    // The neighbour list of the particles as they are now (after any were removed).
+    const NeighbourList& currentNeighbours() const;
     void advance(scalar deltaT);
     void updateMasks();
     void checkFinite(const char* stage) const;
@@ -118,6 +122,7 @@ private:
         gradientMask_;
     std::vector<std::uint8_t> freeSurface_;
     std::vector<scalar> nCurrent_, nStar_, compensation_, velocityDivergence_;
+    std::vector<Vector> wallNormals_;  // for the projection form of the Neumann walls
     std::vector<Vector> startPositions_, acceleration_, pressureGradient_;
     PressureSystem system_;
     DenseVector solution_;

@@ -15,8 +15,14 @@
 //                       also take part in the Laplacian rows of the fluid.
 //                       A wall particle with no fluid neighbour, or whose nearest fluid
 //                       particle is on the free surface (a dry wall), keeps p = 0. With
-//                       the divergence source the condition takes the projection form
-//                       p_w - p_f = (rho/dt) (u*_f - u_w).(r_w - r_f).
+//                       the divergence source the condition takes the projection form:
+//                       across the wall surface that f faces (normal n of its nearest
+//                       first-layer particle, WallNormals.hpp) the pressure stops the
+//                       relative velocity, along it the pressure is hydrostatic-like,
+//                           p_w - p_f = (rho/dt) ((u*_f - u_w).n) (d.n) + rho (f_t.d),
+//                       d = r_w - r_f, f_t = (f - a_wall) - ((f - a_wall).n) n. The fluid
+//                       slides along a wall without raising its pressure; where no
+//                       normal is known, p_w - p_f = (rho/dt) (u*_f - u_w).d.
 //       dummyParticles  wall particles solve the Poisson equation like fluid particles
 //                       (and are tested for the free surface); dummies only count in the
 //                       number density. The matrix is symmetric.
@@ -48,6 +54,7 @@ struct PressureEquationInput {
     std::span<const scalar> compensation;   // ECS_i, or empty when switched off
     std::span<const scalar> velocityDivergence;  // div u*: (rho/dt) div u* joins the source; or empty
     std::span<const Vector> velocities;          // u*, for the projection form of the Neumann walls
+    std::span<const Vector> wallNormals;         // with velocities: per particle (WallNormals.hpp)
     scalar rho = 1000;
     scalar deltaT = 0;
     scalar sourceRelaxation = 1;  // gamma on rho (n0 - n*)/(n0 dt^2)

@@ -45,6 +45,7 @@ TEST_CASE("a realistic controlDict is read with every keyword", "[ControlDict]")
     CHECK(control.timePrecision == 10);  // a macro
     CHECK(control.adjustTimeStep);
     CHECK(control.maxCo == 0.25);
+    CHECK(control.courantSpeed == ControlDict::CourantSpeed::approach);
     CHECK(control.maxDeltaT == 1e-3);
     CHECK(control.functions.keywords() == std::vector<std::string>{"probes", "gauges"});
     CHECK(control.functions.subDict("gauges").get<std::vector<scalar>>("positions") == std::vector<scalar>{0.3, 1.0});
@@ -67,6 +68,7 @@ TEST_CASE("controlDict defaults are OpenFOAM's", "[ControlDict]")
     CHECK(control.timePrecision == 6);
     CHECK_FALSE(control.adjustTimeStep);
     CHECK(control.maxCo == 1);
+    CHECK(control.courantSpeed == ControlDict::CourantSpeed::particle);
     CHECK(control.maxDeltaT == 1e300);
     CHECK(control.functions.empty());
     CHECK(control.timeName(0.1 + 0.2) == "0.3");
@@ -103,6 +105,9 @@ TEST_CASE("controlDict values are validated with file, line and keyword", "[Cont
           "controlDict:6: keyword 'maxCo' in dictionary 'controlDict': expected a value > 0, got 0");
     CHECK(errorOf(required + "adjustTimeStep yes;\nmaxDeltaT -1;\n") ==
           "controlDict:6: keyword 'maxDeltaT' in dictionary 'controlDict': expected a value > 0, got -1");
+    CHECK(errorOf(required + "courantSpeed fastest;\n") ==
+          "controlDict:5: keyword 'courantSpeed' in dictionary 'controlDict': expected one of (particle "
+          "approach), found 'fastest'");
     CHECK(fromText(required + "maxCo 0;\n").maxCo == 0);  // irrelevant without adjustTimeStep
     CHECK(errorOf(required + "stopAt writeNow;\n") ==
           "controlDict:5: keyword 'stopAt' in dictionary 'controlDict': 'writeNow' is not supported; "

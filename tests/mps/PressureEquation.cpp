@@ -8,6 +8,7 @@
 #include "mps/Operators.hpp"
 #include "mps/PressurePoisson.hpp"
 #include "mps/PressureSolver.hpp"
+#include "mps/WallNormals.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -49,7 +50,7 @@ struct Column {
     PressureSystem assemble(WallBoundary wall) const
     {
         PressureSystem system;
-        const PressureEquationInput input{list, x, types, n, surface, {}, {}, {}, rho, dt, 1, 0,
+        const PressureEquationInput input{list, x, types, n, surface, {}, {}, {}, {}, rho, dt, 1, 0,
                                           Vector(0, -9.81, 0)};
         assemblePressureSystem(kernel, wall, input, system);
         return system;
@@ -159,54 +160,167 @@ TEST_CASE("the error-compensating source pushes n back towards n0", "[pressure][
     CHECK(source[3] == 0);
 }
 
-TEST_CASE("with Neumann layers and the divergence source, water at rest is hydrostatic",
-          "[pressure]")
+namespace {
+
+// The pressure of a lattice (column.x, types, surface) whose fluid is predicted to u*,
+// with Neumann layers and the divergence source, n* = n0.
+std::vector<scalar> solveProjectionForm(Column& column, const Vector& fluidVelocity, PressureSystem& system)
 {
-    // The column at rest: u* = g dt for the fluid, walls at rest, n* = n0, so only the
-    // projection terms drive the pressure. A 2.1 l0 Laplacian: the free surface truncates
-    // it by one weight of 0.05 (the 4 l0 one of the paper loses whole rows near the surface
-    // and comes out 8.6% above hydrostatic at the bottom; docs/solver.md).
-    Column column;
-    column.kernel = KernelConstants::make(2, column.l0, {2.1, 2.1, 2.1});
-    for (std::size_t i = 0; i < column.x.size(); ++i) {
-        if (column.types[i] == 0) {
-            column.x[i].y() += 9.81 * column.dt * column.dt;
-        }
-    }
     column.list = test::bruteForceNeighbours(column.x, column.kernel.maxRadius());
     const std::vector<scalar> n(column.x.size(), column.kernel.n0);
     std::vector<Vector> u(column.x.size(), Vector::Zero());
     std::vector<std::uint8_t> fluid(column.x.size());
     for (std::size_t i = 0; i < column.x.size(); ++i) {
         fluid[i] = column.types[i] == 0;
-        if (fluid[i]) {
-            u[i] = Vector(0, -9.81 * column.dt, 0);
-        }
+        u[i] = fluid[i] ? fluidVelocity : Vector::Zero();
     }
     std::vector<scalar> div(column.x.size());
     divergence(column.list, column.kernel, true, column.x, u, fluid, fluid, div);
+    std::vector<Vector> normals;
+    wallNormals(column.list, column.x, column.types, column.l0, normals);
     const PressureEquationInput input{column.list, column.x, column.types, n, column.surface, {}, div, u,
-                                      column.rho, column.dt, 1, 0, Vector(0, -9.81, 0)};
-    PressureSystem system;
+                                      normals, column.rho, column.dt, 1, 0, Vector(0, -9.81, 0)};
     assemblePressureSystem(column.kernel, WallBoundary::neumannLayers, input, system);
-
     std::vector<scalar> p(column.x.size());
     system.scatter(solveWith("UMFPACK", system), p);
-    const scalar rhoG = column.rho * 9.81;
-    // Every wall layer within reach of the fluid has p_w - p_f = rho g (y_f - y_w),
-    // f the bottom fluid particle above it (the third layer is 3 l0 away: out of reach).
-    std::size_t rows = 0;
-    for (std::size_t i = 0; i < column.x.size(); ++i) {
-        if (column.types[i] != 0 && system.solved(i)) {
-            ++rows;
-            const std::size_t f = 30 + i % 10;
-            CHECK(p[i] - p[f] == Approx(rhoG * (column.x[f].y() - column.x[i].y())));
+    return p;
+}
+
+// The Column with a 2.1 l0 Laplacian (the free surface truncates it by one weight of 0.05;
+// the 4 l0 one of the paper loses whole rows near the surface and comes out 8.6 % above
+// hydrostatic at the bottom, docs/solver.md), its fluid moved sideways by `offset` and
+// predicted to u* = (slide, -g dt), solved with Neumann layers and the divergence source.
+// `floorBeyond` columns of floor are added on each side of the water.
+struct ProjectionColumn {
+    Column column;
+    PressureSystem system;
+    std::vector<scalar> p;
+
+    ProjectionColumn(scalar slide, scalar offset, int floorBeyond)
+    {
+        column.kernel = KernelConstants::make(2, column.l0, {2.1, 2.1, 2.1});
+        for (int b = -3; b < 0; ++b) {
+            for (int k = 1; k <= floorBeyond; ++k) {
+                for (const int a : {-k, 9 + k}) {
+                    column.x.emplace_back((a + 0.5) * column.l0, (b + 0.5) * column.l0, 0);
+                    column.types.push_back(b == -1 ? 1 : 2);
+                    column.surface.push_back(0);
+                }
+            }
+        }
+        for (std::size_t i = 0; i < column.x.size(); ++i) {
+            if (column.types[i] == 0) {
+                column.x[i] += Vector(offset, 9.81 * column.dt * column.dt, 0);
+            }
+        }
+        p = solveProjectionForm(column, Vector(slide, -9.81 * column.dt, 0), system);
+    }
+
+    // Every wall particle within reach of the fluid has p_w - p_f = rho g (y_f - y_w), f its
+    // nearest fluid particle (the two layers under the water at least; the third is 3 l0
+    // below the fluid: out of reach).
+    void checkWallJumps() const
+    {
+        std::size_t rows = 0;
+        for (std::size_t i = 0; i < column.x.size(); ++i) {
+            if (column.types[i] != 0 && system.solved(i)) {
+                ++rows;
+                const auto f = static_cast<std::size_t>(system.partnerOf[i]);
+                INFO("wall particle " << i << " at x/l0 = " << column.x[i].x() / column.l0);
+                CHECK(p[i] - p[f] == Approx(column.rho * 9.81 * (column.x[f].y() - column.x[i].y())));
+            }
+        }
+        CHECK(rows >= 20);
+    }
+
+    // The bottom row and one 5 rows up are hydrostatic.
+    void checkHydrostatic() const
+    {
+        const scalar top = column.x[149].y();  // the top row
+        for (const std::size_t i : {std::size_t{35}, std::size_t{85}}) {
+            INFO("y/l0 = " << column.x[i].y() / column.l0 << ": p = " << p[i] << " Pa");
+            CHECK(p[i] == Approx(column.rho * 9.81 * (top - column.x[i].y())).epsilon(0.02));
         }
     }
-    CHECK(rows == 20);
-    const scalar top = column.x.back().y();
-    for (const std::size_t i : {std::size_t{35}, std::size_t{85}}) {  // bottom row, 5 rows up
-        INFO("y/l0 = " << column.x[i].y() / column.l0 << ": p = " << p[i] << " Pa");
-        CHECK(p[i] == Approx(rhoG * (top - column.x[i].y())).epsilon(0.02));
+};
+
+} // namespace
+
+TEST_CASE("with Neumann layers and the divergence source, water at rest is hydrostatic",
+          "[pressure]")
+{
+    // At rest: u* = g dt for the fluid, walls at rest, n* = n0, so only the projection
+    // terms drive the pressure.
+    const ProjectionColumn resting(0, 0, 0);
+    resting.checkWallJumps();
+    resting.checkHydrostatic();
+}
+
+TEST_CASE("with Neumann layers and the divergence source, water sliding along a wall keeps the "
+          "pressure of rest", "[pressure]")
+{
+    // The column offset by 0.3 l0 from the wall lattice, so that a wall's nearest fluid
+    // particle lies askew, on a floor reaching 4 l0 beyond the water (the normals of the
+    // floor's ends lean outwards: out of reach). Sliding along the floor at 2 m/s, the
+    // water must have the pressure it has at rest: the wall stops only the approach across
+    // it. With the whole relative velocity in the jump, p_w - p_f carried
+    // rho U (x_w - x_f)/dt, up to 6 kPa against 98 Pa.
+    const ProjectionColumn resting(0, 0.003, 4);
+    const ProjectionColumn sliding(2.0, 0.003, 4);
+    sliding.checkWallJumps();
+    const scalar bed = resting.p[35];
+    for (std::size_t i = 0; i < resting.p.size(); ++i) {
+        INFO("particle " << i << " (type " << resting.column.types[i] << ")");
+        CHECK(sliding.p[i] == Approx(resting.p[i]).margin(1e-9 * bed));
     }
+}
+
+TEST_CASE("with Neumann layers and the divergence source, water running into a corner is stopped "
+          "by the wall it faces", "[pressure]")
+{
+    // A 10 x 10 block in the corner of a floor and a left wall (3 layers each) running
+    // into the wall at 2 m/s, with the paper's 4 l0 Laplacian, which reaches the dummies
+    // of the corner block; the floor runs on 4 l0 beyond the water, out of reach of its
+    // leaning end. Each wall particle's pressure is its partner's plus the jump
+    // across the surface the partner faces: the left wall for a partner nearer to it than
+    // to the floor, whose jump stops the 2 m/s, (rho/dt) U (x_f - x_w); the floor
+    // otherwise, along which the water slides freely. The hydrostatic rho g (y_f - y_w)
+    // is in both. (A dummy of the corner block taking the corner's diagonal normal, as its
+    // own nearest wall particle has, would get neither.)
+    Column corner;
+    corner.x.clear();
+    corner.types.clear();
+    corner.surface.clear();
+    for (int b = -3; b < 10; ++b) {
+        for (int a = -3; a < (b < 0 ? 14 : 10); ++a) {  // the floor runs on beyond the water
+            const int layer = std::max(-1 - a, -1 - b);  // negative inside the water
+            corner.x.emplace_back((a + 0.5) * corner.l0, (b + 0.5) * corner.l0, 0);
+            corner.types.push_back(layer < 0 ? 0 : layer == 0 ? 1 : 2);
+            corner.surface.push_back(layer < 0 && b == 9);
+        }
+    }
+    const scalar speed = 2;
+    PressureSystem system;
+    const std::vector<scalar> p = solveProjectionForm(corner, Vector(-speed, -9.81 * corner.dt, 0), system);
+    std::size_t facingWall = 0, facingFloor = 0;
+    for (std::size_t i = 0; i < corner.x.size(); ++i) {
+        if (corner.types[i] == 0 || !system.solved(i)) {
+            continue;
+        }
+        const auto f = static_cast<std::size_t>(system.partnerOf[i]);
+        const Vector& xf = corner.x[f];
+        const Vector& xw = corner.x[i];
+        if (std::abs(xf.x() - xf.y()) < 1e-12) {
+            continue;  // on the diagonal: either surface is the nearest
+        }
+        const bool wall = xf.x() < xf.y();
+        (wall ? facingWall : facingFloor) += 1;
+        const scalar hydrostatic = corner.rho * 9.81 * (xf.y() - xw.y());
+        const scalar stop = wall ? corner.rho / corner.dt * speed * (xf.x() - xw.x()) : 0;
+        INFO("wall particle at (" << xw.x() / corner.l0 << ", " << xw.y() / corner.l0 << ") l0, partner at ("
+                                  << xf.x() / corner.l0 << ", " << xf.y() / corner.l0 << ") l0");
+        CHECK(p[i] - p[f] == Approx(hydrostatic + stop));
+    }
+    CHECK(facingWall > 20);
+    CHECK(facingFloor > 20);
 }

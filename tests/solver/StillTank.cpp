@@ -25,6 +25,7 @@ void useStabilisedSettings(test::CaseFiles& files)
 {
     files.text["system/mpsSchemes"] += "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n";
     files.text["constant/mpsModels"] += "#includeEtc \"caseDicts/stabilised/mpsModels\"\n";
+    files.text["system/controlDict"] += "#includeEtc \"caseDicts/stabilised/controlDict\"\n";
 }
 
 // The pressure at the bed (y = 0) under the middle half of the tank: the mean of the first

@@ -48,6 +48,7 @@ def appended(text):
 STABILISED = {
     "system/mpsSchemes": appended('#includeEtc "caseDicts/stabilised/mpsSchemes"\n'),
     "constant/mpsModels": appended('#includeEtc "caseDicts/stabilised/mpsModels"\n'),
+    "system/controlDict": appended('#includeEtc "caseDicts/stabilised/controlDict"\n'),
     "system/mpsSolution": {"solver": "BiCGSTAB"},
 }
 

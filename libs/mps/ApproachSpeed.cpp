@@ -1,0 +1,28 @@
+#include "mps/ApproachSpeed.hpp"
+
+#include <algorithm>
+
+namespace mps {
+
+scalar maxApproachSpeed(const NeighbourList& list, std::span<const Vector> positions,
+                        std::span<const Vector> velocities, std::span<const std::uint8_t> fluidMask, scalar radius)
+{
+    scalar fastest = 0;
+    for (std::size_t i = 0; i < list.particleCount(); ++i) {
+        if (!fluidMask[i]) {
+            continue;
+        }
+        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const auto j = list.indices[k];
+            // The list may be a step old: the distance is that of now.
+            const Vector separation = positions[j] - positions[i];
+            const scalar r = separation.norm();
+            if (r < radius && r > 0) {
+                fastest = std::max(fastest, -(velocities[j] - velocities[i]).dot(separation) / r);
+            }
+        }
+    }
+    return fastest;
+}
+
+} // namespace mps

@@ -1,0 +1,79 @@
+// The wall normals of the projection form of the Neumann condition, on the corner of a
+// tank of one wall layer and two dummy layers, and on a lone wall line.
+
+#include "LatticeHelpers.hpp"
+
+#include "mps/WallNormals.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace mps;
+
+namespace {
+
+constexpr scalar l0 = 0.01;
+constexpr scalar re = 2.1 * l0;
+
+// The bed and the left wall of a tank, 3 layers each, fluid inside: layer k (0 = the wall
+// layer) lies at -(k + 1/2) l0 from the fluid region x, y > 0.
+struct Corner {
+    std::vector<Vector> x;
+    std::vector<label> types;
+    NeighbourList list;
+    std::vector<Vector> normals;
+
+    Corner()
+    {
+        for (int b = -3; b < 12; ++b) {
+            for (int a = -3; a < 15; ++a) {
+                const int layer = std::max(-1 - a, -1 - b);  // -1 or less inside the fluid
+                x.emplace_back((a + 0.5) * l0, (b + 0.5) * l0, 0);
+                types.push_back(layer < 0 ? 0 : layer == 0 ? 1 : 2);
+            }
+        }
+        list = test::bruteForceNeighbours(x, re);
+        wallNormals(list, x, types, l0, normals);
+    }
+
+    std::size_t at(int a, int b) const { return static_cast<std::size_t>((b + 3) * 18 + a + 3); }
+};
+
+} // namespace
+
+TEST_CASE("wall normals point out of the solid, on the first layer only", "[wallNormals]")
+{
+    const Corner corner;
+    const Vector& bed = corner.normals[corner.at(8, -1)];
+    CHECK(bed.x() == Approx(0).margin(1e-12));
+    CHECK(bed.y() == Approx(1));
+    const Vector& side = corner.normals[corner.at(-1, 6)];
+    CHECK(side.x() == Approx(1));
+    CHECK(side.y() == Approx(0).margin(1e-12));
+    // Beside the corner the floor leans by a few degrees only.
+    const Vector& besideCorner = corner.normals[corner.at(0, -1)];
+    CHECK(besideCorner.y() > std::cos(0.15));
+    CHECK(besideCorner.x() > 0);
+    // The corner's own wall particle sees walls on three sides: no direction (the fluid
+    // there is stopped both ways).
+    CHECK(corner.normals[corner.at(-1, -1)].isZero());
+    // Dummies see walls on both sides; fluid particles are no wall.
+    CHECK(corner.normals[corner.at(8, -2)].isZero());
+    CHECK(corner.normals[corner.at(-3, 6)].isZero());
+    CHECK(corner.normals[corner.at(5, 5)].isZero());
+}
+
+TEST_CASE("a lone wall line has no normal", "[wallNormals]")
+{
+    // Without dummies behind it a straight wall line looks the same from both sides.
+    std::vector<Vector> x = test::squareLattice(12, 1, l0);
+    const std::vector<label> types(x.size(), 1);
+    const NeighbourList list = test::bruteForceNeighbours(x, re);
+    std::vector<Vector> normals;
+    wallNormals(list, x, types, l0, normals);
+    for (std::size_t i = 2; i + 2 < x.size(); ++i) {
+        INFO("particle " << i);
+        CHECK(normals[i].isZero());
+    }
+}
