@@ -45,10 +45,12 @@ struct SolverState {
     const NeighbourList& neighbours;
     std::span<const scalar> numberDensity;
     std::span<const std::uint8_t> freeSurface;
-    // The step's pressure solve and the fluid particles removed since the run started.
+    // The step's pressure solve and the fluid particles removed since the run started
+    // (outflow: those of them that left through the domain's open faces).
     int pressureIterations = 0;
     bool pressureConverged = true;
     label removedParticles = 0;
+    label outflowParticles = 0;
 };
 
 class FunctionObject {

@@ -63,7 +63,10 @@
 //
 //     domain: particles leaving it are removed and counted. Default: the lattice bounds
 //     enlarged on every side by 10% of their largest extent plus 4 l0 (room for splashes
-//     above an open tank, while a particle escaping through a wall is caught).
+//     above an open tank, while a particle escaping through a wall is caught). `open`
+//     lists the faces through which particles leave by design (xMin xMax yMin yMax zMin
+//     zMax; none by default), such as the sky above an open tank: they are counted as
+//     outflow, apart from the particles lost (through a wall, or out of a closed face).
 //
 // Usage
 //     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 4.0; } // in l0
@@ -77,7 +80,7 @@
 //     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; divergenceSource no; }
 //     neighbourSearch           smallCellVerlet;
 //     neighbourSearchCoeffs     { skin 0.5; }      // in l0
-//     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); }   // optional
+//     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); open (yMax); }   // optional
 
 #include "core/Dictionary.hpp"
 #include "core/Types.hpp"
@@ -106,7 +109,11 @@ struct FreeSurfaceSettings {
 struct Box {
     Vector min = Vector::Zero();
     Vector max = Vector::Zero();
+    // Open faces, bit 2 k for min[k] and 2 k + 1 for max[k].
+    unsigned openFaces = 0;
     bool contains(const Vector& x, int dimension) const;
+    // For a point outside: whether every face it is beyond is open.
+    bool beyondOpenFacesOnly(const Vector& x, int dimension) const;
 };
 
 struct MpsSchemes {

@@ -175,6 +175,7 @@ void MpsSolver::readStartTime()
     deltaT_ = uniform.getOrDefault<scalar>("deltaT", 0);
     wallAcceleration_ = uniform.getOrDefault<Vector>("wallAcceleration", Vector::Zero());
     removed_ = uniform.getOrDefault<label>("removedParticles", 0);
+    outflow_ = uniform.getOrDefault<label>("outflowParticles", 0);
 
     particles_.add<label>(freeSurfaceField, 0);
     if (schemes_.densityErrorCompensation) {
@@ -353,36 +354,45 @@ void MpsSolver::removeEscapedParticles()
     const auto& u = particles_.U();
     const auto& types = particles_.type();
     std::vector<bool> remove(x.size(), false);
-    std::size_t count = 0;
+    std::size_t lost = 0;
+    std::size_t outflow = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (types[i] != fluid) {
             continue;
         }
         // A particle shot out faster than the flow can move is as lost as one outside the box.
         const bool outside = !domain_.contains(x[i], kernel_.dimension);
-        if (outside || u[i].norm() > runaway_.maxSpeed) {
-            remove[i] = true;
-            if (count++ == 0) {
-                std::ostringstream s;
-                s << "time " << time_ << ", step " << step_ + 1 << ": particle " << i << " at "
-                  << vectorText(x[i]);
-                if (outside) {
-                    s << " left the domain";
-                } else {
-                    s << " moves at " << u[i].norm() << " m/s, above runaway { maxSpeed " << runaway_.maxSpeed
-                      << "; }";
-                }
-                logWarning(s.str() + " and is removed");
+        if (!outside && !(u[i].norm() > runaway_.maxSpeed)) {
+            continue;
+        }
+        remove[i] = true;
+        if (outside && domain_.beyondOpenFacesOnly(x[i], kernel_.dimension)) {
+            ++outflow;  // left by design, through an open face of the domain
+            continue;
+        }
+        if (lost++ == 0) {
+            std::ostringstream s;
+            s << "time " << time_ << ", step " << step_ + 1 << ": particle " << i << " at " << vectorText(x[i]);
+            if (outside) {
+                s << " left the domain";
+            } else {
+                s << " moves at " << u[i].norm() << " m/s, above runaway { maxSpeed " << runaway_.maxSpeed << "; }";
             }
+            logWarning(s.str() + " and is removed");
         }
     }
-    if (count == 0) {
+    if (lost + outflow == 0) {
         return;
     }
-    if (count > 1) {
-        logWarning(std::to_string(count) + " particles left the domain or ran away in this step");
+    if (lost > 1) {
+        logWarning(std::to_string(lost) + " particles left the domain or ran away in this step");
     }
-    removed_ += static_cast<label>(count);
+    if (outflow > 0) {
+        log_ << "time " << time_ << ", step " << step_ + 1 << ": " << outflow
+             << " particle(s) left through the open faces of the domain\n";
+    }
+    removed_ += static_cast<label>(lost + outflow);
+    outflow_ += static_cast<label>(outflow);
     compactedList_ = compacted(currentNeighbours(), remove);
     particles_.removeIf(remove);
     eraseRemoved(freeSurface_, remove);
@@ -556,10 +566,12 @@ void MpsSolver::checkRunaway() const
     for (const label t : particles_.type()) {
         fluidCount += t == fluid;
     }
-    const scalar lost = static_cast<scalar>(removed_) / static_cast<scalar>(fluidCount + removed_);
+    // Outflow through open faces is by design: only the others tell of a blow-up.
+    const label lostCount = removed_ - outflow_;
+    const scalar lost = static_cast<scalar>(lostCount) / static_cast<scalar>(fluidCount + removed_);
     if (lost > runaway_.maxLostFraction) {
         std::ostringstream s;
-        s << removed_ << " of " << fluidCount + removed_ << " fluid particles have left the domain or run "
+        s << lostCount << " of " << fluidCount + removed_ << " fluid particles have left the domain or run "
           << "away by time " << time_ << ", step " << step_ + 1 << ", more than runaway { maxLostFraction "
           << runaway_.maxLostFraction << "; } (system/mpsSolution): the flow has blown up; the last "
           << "state written is valid (try a smaller maxCo or maxDeltaT)";
@@ -570,7 +582,7 @@ void MpsSolver::checkRunaway() const
 SolverState MpsSolver::state() const
 {
     return SolverState{case_, kernel_, time_, step_, deltaT_, particles_, currentNeighbours(), nStar_,
-                       freeSurface_, lastSolve_.iterations, lastSolve_.converged, removed_};
+                       freeSurface_, lastSolve_.iterations, lastSolve_.converged, removed_, outflow_};
 }
 
 void MpsSolver::write()
@@ -584,6 +596,7 @@ void MpsSolver::write()
     uniform.set<scalar>("deltaT", deltaT_);
     uniform.set<Vector>("wallAcceleration", wallAcceleration_);
     uniform.set<label>("removedParticles", removed_);
+    uniform.set<label>("outflowParticles", outflow_);
     writeTimeFolder(case_, name, particles_, uniform,
                     TimeFolderWriteOptions{control_.writeFormat, control_.writePrecision});
     for (const auto& object : functionObjects_) {
@@ -683,6 +696,7 @@ RunSummary MpsSolver::run()
     summary.wallTime =
         std::chrono::duration<scalar>(std::chrono::steady_clock::now() - wallStart).count();
     summary.removedParticles = removed_;
+    summary.outflowParticles = outflow_;
     summary.pressureFailures = failures_;
 
     log_ << "\nExecutionTime = " << summary.wallTime << " s  (" << summary.steps << " steps)\n";
@@ -693,8 +707,8 @@ RunSummary MpsSolver::run()
     log_ << "Fluid particle-steps: " << summary.fluidParticleSteps << ", "
          << (summary.wallTime > 0 ? summary.fluidParticleSteps / summary.wallTime : 0)
          << " per second, " << perParticleStep << " us per particle-step\n";
-    log_ << "Particles removed (left the domain): " << removed_
-         << "; pressure solves not converged: " << failures_ << std::endl;
+    log_ << "Particles removed (left the domain): " << removed_ << ", of which " << outflow_
+         << " through its open faces; pressure solves not converged: " << failures_ << std::endl;
     return summary;
 }
 

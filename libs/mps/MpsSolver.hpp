@@ -54,7 +54,8 @@ struct RunSummary {
     label steps = 0;
     scalar wallTime = 0;            // seconds
     scalar fluidParticleSteps = 0;  // sum over steps of the fluid particle count
-    label removedParticles = 0;
+    label removedParticles = 0;     // all, outflow included
+    label outflowParticles = 0;     // through the domain's open faces
     int pressureFailures = 0;       // non-converged solves (warnings)
 };
 
@@ -112,7 +113,8 @@ private:
     // a_wall of the Neumann condition, the last step's (the next one's is not known yet).
     // Walls are at rest in the frame a case is computed in, so it stays as restored.
     Vector wallAcceleration_ = Vector::Zero();
-    label removed_ = 0;
+    label removed_ = 0;   // fluid particles removed so far
+    label outflow_ = 0;   // of these, through the domain's open faces
     bool havePrevious_ = false;
     int failuresInRow_ = 0;
     int failures_ = 0;

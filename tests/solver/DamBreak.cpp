@@ -25,7 +25,7 @@ TEST_CASE("a coarse dam break runs to 1 s and its surge arrives on time", "[solv
     const auto run = test::runTool("mpsSolve", root);
     INFO(run.tail());
     REQUIRE(run.exitCode == 0);
-    CHECK(run.log.find("Particles removed (left the domain): 0;") != std::string::npos);
+    CHECK(run.log.find("Particles removed (left the domain): 0, of which 0 through its open faces;") != std::string::npos);
 
     const Case damBreak(root);
     scalar arrival = -1;

@@ -7,8 +7,8 @@
 //       than collision's rmin = 0.3 l0, every pressure solve converges, and the mean number
 //       density error of interior particles stays below 5 % (beyond that the
 //       "incompressible" water has visibly lost volume);
-//     - no particle lost: the cases' domains reach far above their open tops, so only a
-//       particle pushed through a wall can leave;
+//     - no particle lost: the cases' domains are open above their open tops (a splash
+//       leaving there is outflow), so a particle lost went through a wall;
 //     - no energy gain where nothing forces the flow: kinetic + potential energy may exceed
 //       the initial one by at most 2 % of it (numerical error of projection and shifts);
 //     - a speed bound in units of sqrt(2 g H), from each case's physics.
@@ -39,10 +39,11 @@ inline void checkStableRun(const StabilityRun& run)
     CHECK(run.mean("densityDeviation") <= meanDensityErrorBound);
 }
 
+// Outflow through the domain's open faces (a splash over an open tank) is by design.
 inline void checkNoParticleLost(const StabilityRun& run)
 {
     REQUIRE(!run.columns.empty());
-    CHECK(run.max("removed") == 0);
+    CHECK(run.max("removed") - run.max("outflow") == 0);
 }
 
 inline void checkNoEnergyGain(const StabilityRun& run)

@@ -10,7 +10,7 @@ import stability
 
 COLUMNS = ("time step deltaT particles freeSurface maxSpeed maxPressure minPairDistance "
            "densityDeviation removed kineticEnergy potentialEnergy totalEnergy energyChange "
-           "speedRatio densityDeviationMax deepSurface pressureIterations pressureConverged")
+           "speedRatio densityDeviationMax deepSurface pressureIterations pressureConverged outflow")
 
 
 def write_run(folder, rows, log="ExecutionTime = 1.5 s  (3 steps)\n", status=0):
@@ -28,9 +28,9 @@ def write_run(folder, rows, log="ExecutionTime = 1.5 s  (3 steps)\n", status=0):
                      "wallTime 2.5\n" % status)
 
 
-def row(time, min_pair, deviation, removed, energy_change, speed_ratio, converged):
+def row(time, min_pair, deviation, removed, energy_change, speed_ratio, converged, outflow=0):
     return (time, int(time * 1000), 0.001, 100, 5, 1.0, 10.0, min_pair, deviation, removed,
-            1.0, 9.0, 10.0, energy_change, speed_ratio, 4 * deviation, 0, 12, converged)
+            1.0, 9.0, 10.0, energy_change, speed_ratio, 4 * deviation, 0, 12, converged, outflow)
 
 
 class Summary(unittest.TestCase):
@@ -38,9 +38,10 @@ class Summary(unittest.TestCase):
         with tempfile.TemporaryDirectory() as folder:
             write_run(folder, [row(0.001, 0.9, 0.01, 0, 0.001, 0.5, 1),
                                row(0.002, 0.4, 0.03, 1, 0.05, 1.5, 0),
-                               row(0.003, 0.6, 0.02, 2, -0.01, 1.0, 1)])
+                               row(0.003, 0.6, 0.02, 3, -0.01, 1.0, 1, outflow=1)])
             figures = stability.summarise(folder)
-        self.assertEqual(figures["lost"], 2)
+        self.assertEqual(figures["lost"], 2)  # removed, less the outflow through open faces
+        self.assertEqual(figures["outflow"], 1)
         self.assertAlmostEqual(figures["minPairDistance"], 0.4)
         self.assertAlmostEqual(figures["maxSpeedRatio"], 1.5)
         self.assertAlmostEqual(figures["maxEnergyGrowth"], 0.05)

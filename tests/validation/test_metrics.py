@@ -182,14 +182,15 @@ class Readers(unittest.TestCase):
                "    solve                  8.0000    80.0%           4.0000\n"
                "    total                 10.0000   100.0%           5.0000\n"
                "Fluid particle-steps: 2e+06, 160000 per second, 6.25 us per particle-step\n"
-               "Particles removed (left the domain): 3; pressure solves not converged: 1\n")
+               "Particles removed (left the domain): 3, of which 2 through its open faces; "
+               "pressure solves not converged: 1\n")
         with scratch_file(log, ".log") as path:
             summary = readers.read_solver_log(path)
         self.assertEqual(summary["steps"], 100)
         self.assertEqual(summary["wallTime"], 12.5)
         self.assertEqual(summary["stages"], {"neighbours": 2.0, "solve": 8.0})
         self.assertEqual(summary["usPerParticleStep"], 6.25)
-        self.assertEqual((summary["removed"], summary["failedSolves"]), (3, 1))
+        self.assertEqual((summary["removed"], summary["outflow"], summary["failedSolves"]), (3, 2, 1))
         self.assertEqual(summary["fluidParticles"], 450)
 
     def test_unfinished_solver_log_is_named(self):

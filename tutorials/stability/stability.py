@@ -84,7 +84,7 @@ def summarise(run):
         "endTime": float(info.get("endTime", "nan")), "models": info.get("models", ""),
         "status": int(info.get("status", "-1")), "wallTime": float(info.get("wallTime", "nan")),
         "solverTime": solver_seconds, "fatal": fatal, "reached": None, "steps": 0,
-        "nonFiniteOutput": None, "lost": None, "minPairDistance": None, "maxSpeedRatio": None,
+        "nonFiniteOutput": None, "lost": None, "outflow": None, "minPairDistance": None, "maxSpeedRatio": None,
         "maxEnergyGrowth": None, "finalEnergyChange": None, "nonConverged": None,
         "maxPressureIterations": None, "densityErrorMax": None, "densityErrorMean": None,
         "deepSurfaceMax": None,
@@ -103,7 +103,9 @@ def summarise(run):
                                    if name not in ("energyChange", "speedRatio",
                                                    "minPairDistance"))
                            or any(math.isnan(d) for d in columns["minPairDistance"]),
-        "lost": int(columns["removed"][-1]),
+        # Outflow through the domain's open faces is by design (runs before it existed: none).
+        "outflow": int(columns["outflow"][-1]) if "outflow" in columns else 0,
+        "lost": int(columns["removed"][-1] - (columns["outflow"][-1] if "outflow" in columns else 0)),
         "minPairDistance": min(columns["minPairDistance"]),  # inf: no pair at all
         "maxSpeedRatio": max(columns["speedRatio"]),
         "maxEnergyGrowth": max(columns["energyChange"]),

@@ -20,7 +20,7 @@ import stability
 BEGIN = "<!-- results: begin -->"
 END = "<!-- results: end -->"
 
-COLUMNS = ("variant", "l0 (m)", "end (s)", "outcome", "NaN", "lost", "min pair / l0",
+COLUMNS = ("variant", "l0 (m)", "end (s)", "outcome", "NaN", "lost", "outflow", "min pair / l0",
            "max speed / sqrt(2gH)", "max energy growth", "non-converged", "density error max",
            "density error mean", "deep surface", "wall (s)")
 
@@ -60,7 +60,8 @@ def count(value):
 def row(variant, figures):
     growth = figures["maxEnergyGrowth"]
     cells = (variant, number(figures["l0"]), number(figures["endTime"]), outcome(figures),
-             nan_cell(figures), count(figures["lost"]), number(figures["minPairDistance"]),
+             nan_cell(figures), count(figures["lost"]), count(figures["outflow"]),
+             number(figures["minPairDistance"]),
              number(figures["maxSpeedRatio"]),
              "-" if growth is None else "%+.3g %%" % (100 * growth),
              count(figures["nonConverged"]), number(figures["densityErrorMax"]),

@@ -130,8 +130,8 @@ def martin_moyce_front(name="pysph_mm_n2eq2_a2.25in_fig3.dat"):
 
 def read_solver_log(path):
     """The summary mpsSolve prints at the end of its log: wall time, steps, the per-stage
-    seconds, fluid particle-steps, us per particle-step, removed particles and failed
-    solves, and the fluid particles it started with. A log without the summary (a run that stopped) is an error naming the file."""
+    seconds, fluid particle-steps, us per particle-step, removed particles (and of them the
+    outflow through the domain's open faces) and failed solves, and the fluid particles it started with. A log without the summary (a run that stopped) is an error naming the file."""
     summary = {"stages": {}}
     in_stages = False
     with open(path) as stream:
@@ -153,7 +153,10 @@ def read_solver_log(path):
                 summary["particleSteps"] = float(words[2].rstrip(","))
                 summary["usPerParticleStep"] = float(words[-4])
             elif line.startswith("Particles removed"):
-                summary["removed"] = int(line.split(":")[1].split(";")[0])
+                # "...: N, of which M through its open faces; ...: F" (M absent before outflow existed)
+                counts = line.split(":")[1].split(";")[0]
+                summary["removed"] = int(counts.split(",")[0])
+                summary["outflow"] = int(counts.split("of which")[1].split()[0]) if "of which" in counts else 0
                 summary["failedSolves"] = int(line.rsplit(":", 1)[1])
     if "usPerParticleStep" not in summary:
         raise ValueError("%s: no run summary (expected 'ExecutionTime = ...' and "

@@ -65,7 +65,7 @@ SolverStatistics::SolverStatistics(const FunctionObjectSetup& setup)
          << "\n# height " << height_ << "\n# g " << g_.norm() << "\n";
     out_ << "# time step deltaT particles freeSurface maxSpeed maxPressure minPairDistance "
             "densityDeviation removed kineticEnergy potentialEnergy totalEnergy energyChange "
-            "speedRatio densityDeviationMax deepSurface pressureIterations pressureConverged\n";
+            "speedRatio densityDeviationMax deepSurface pressureIterations pressureConverged outflow\n";
 }
 
 scalar SolverStatistics::heightOf(const Vector& x) const
@@ -135,7 +135,7 @@ void SolverStatistics::execute(const SolverState& state)
          << (initialEnergy_ > 0 ? (total - initialEnergy_) / initialEnergy_ : nan) << ' '
          << (gravity > 0 ? maxSpeed / std::sqrt(2 * gravity * height_) : nan) << ' '
          << maxDeviation << ' ' << deepSurface << ' ' << state.pressureIterations << ' '
-         << (state.pressureConverged ? 1 : 0) << '\n';
+         << (state.pressureConverged ? 1 : 0) << ' ' << state.outflowParticles << '\n';
 }
 
 } // namespace mps

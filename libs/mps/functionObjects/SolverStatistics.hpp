@@ -6,13 +6,15 @@
 //       time  step  deltaT  particles  freeSurface  maxSpeed  maxPressure
 //       minPairDistance  densityDeviation  removed  kineticEnergy  potentialEnergy
 //       totalEnergy  energyChange  speedRatio  densityDeviationMax  deepSurface
-//       pressureIterations  pressureConverged
+//       pressureIterations  pressureConverged  outflow
 //     minPairDistance: the smallest distance between two fluid particles, or a fluid and a
 //     wall particle (final positions), in units of l0; inf when no two are neighbours (all
 //     fluid particles scattered or lost). densityDeviation (mean) and
 //     densityDeviationMax: |n*_i - n0| / n0 over fluid particles not on the free surface,
 //     the drift that density error compensation is meant to remove. removed: fluid
-//     particles that left the domain since the run started (uniform/time's count).
+//     particles that left the domain since the run started (uniform/time's count), outflow
+//     those of them that left through its open faces (system/mpsSchemes domain): removed
+//     minus outflow were lost.
 //     Energies are of the fluid particles, each of mass rho l0^dimension (per metre of depth
 //     in 2D): kinetic sum m|u|^2/2, potential sum m|g|(h - referenceHeight) with h the
 //     height against constant/g (zero without that file). energyChange is
