@@ -270,11 +270,10 @@ scalar MpsSolver::courantSpeed() const
 {
     const scalar speed = maxFluidSpeed();
     const NeighbourList& list = currentNeighbours();
-    // The first step has no neighbour list yet; the masks are those of the last step.
-    if (control_.courantSpeed == ControlDict::CourantSpeed::particle || list.particleCount() != particles_.size() ||
-        fluidMask_.size() != particles_.size()) {
+    if (control_.courantSpeed == ControlDict::CourantSpeed::particle) {
         return speed;
     }
+    // The list and the masks are those of the last step (or of run()'s start).
     return std::max(speed, maxApproachSpeed(list, particles_.position(), particles_.U(), fluidMask_,
                                             kernel_.reNumberDensity));
 }
@@ -617,6 +616,12 @@ RunSummary MpsSolver::run()
         log_ << "Nothing to do: start time " << startTimeName_ << " is not before endTime "
              << control_.endTime << std::endl;
         return summary;
+    }
+    if (control_.adjustTimeStep && control_.courantSpeed == ControlDict::CourantSpeed::approach) {
+        // The first step's approach speed needs neighbours: a restarted run takes the step
+        // an uninterrupted one takes.
+        search_->update(particles_.position());
+        updateMasks();
     }
     label stepsSinceWrite = 0;
     while (time_ < control_.endTime - endTolerance) {

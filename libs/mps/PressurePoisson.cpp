@@ -16,13 +16,13 @@ constexpr auto fluid = static_cast<label>(ParticleType::fluid);
 constexpr auto wall = static_cast<label>(ParticleType::wall);
 constexpr auto dummy = static_cast<label>(ParticleType::dummy);
 
-// The nearest neighbour of particle i of the given type, or -1.
-std::int64_t nearestOfType(const NeighbourList& list, std::span<const label> types, std::size_t i, label type)
+// The nearest fluid neighbour of particle i, or -1.
+std::int64_t nearestFluid(const NeighbourList& list, std::span<const label> types, std::size_t i)
 {
     std::int64_t nearest = -1;
     scalar best = std::numeric_limits<scalar>::max();
     for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-        if (types[list.indices[k]] == type && list.distances[k] < best) {
+        if (types[list.indices[k]] == fluid && list.distances[k] < best) {
             best = list.distances[k];
             nearest = list.indices[k];
         }
@@ -30,13 +30,11 @@ std::int64_t nearestOfType(const NeighbourList& list, std::span<const label> typ
     return nearest;
 }
 
-// p_w - p_f of the projection form for wall i and its fluid partner f, d = r_w - r_f,
-// across the wall surface f faces: that of the first-layer particle nearest to f.
+// p_w - p_f of the projection form for wall i and its fluid partner f, d = r_w - r_f.
 scalar projectionJump(const PressureEquationInput& in, std::size_t i, std::size_t f, const Vector& away)
 {
     const Vector relative = in.velocities[f] - in.velocities[i];
-    const std::int64_t surface = nearestOfType(in.neighbours, in.types, f, wall);
-    const Vector n = surface >= 0 ? in.wallNormals[static_cast<std::size_t>(surface)] : Vector::Zero();
+    const Vector& n = in.wallNormals[i];
     if (n.isZero()) {
         return in.rho / in.deltaT * relative.dot(away);
     }
@@ -102,7 +100,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallBoundary wallBoun
             if (!isWall(in.types[i])) {
                 continue;
             }
-            const std::int64_t f = nearestOfType(list, in.types, i, fluid);
+            const std::int64_t f = nearestFluid(list, in.types, i);
             if (f < 0 || system.unknownOf[f] < 0) {
                 continue;  // a dry wall: p = 0
             }

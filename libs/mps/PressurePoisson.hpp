@@ -16,9 +16,9 @@
 //                       A wall particle with no fluid neighbour, or whose nearest fluid
 //                       particle is on the free surface (a dry wall), keeps p = 0. With
 //                       the divergence source the condition takes the projection form:
-//                       across the wall surface that f faces (normal n of its nearest
-//                       first-layer particle, WallNormals.hpp) the pressure stops the
-//                       relative velocity, along it the pressure is hydrostatic-like,
+//                       across the wall (normal n of w, WallNormals.hpp) the pressure
+//                       stops the relative velocity, along it the pressure is
+//                       hydrostatic-like,
 //                           p_w - p_f = (rho/dt) ((u*_f - u_w).n) (d.n) + rho (f_t.d),
 //                       d = r_w - r_f, f_t = (f - a_wall) - ((f - a_wall).n) n. The fluid
 //                       slides along a wall without raising its pressure; where no

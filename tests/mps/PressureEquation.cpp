@@ -276,23 +276,21 @@ TEST_CASE("with Neumann layers and the divergence source, water sliding along a 
 }
 
 TEST_CASE("with Neumann layers and the divergence source, water running into a corner is stopped "
-          "by the wall it faces", "[pressure]")
+          "by the wall ahead only", "[pressure]")
 {
     // A 10 x 10 block in the corner of a floor and a left wall (3 layers each) running
     // into the wall at 2 m/s, with the paper's 4 l0 Laplacian, which reaches the dummies
     // of the corner block; the floor runs on 4 l0 beyond the water, out of reach of its
-    // leaning end. Each wall particle's pressure is its partner's plus the jump
-    // across the surface the partner faces: the left wall for a partner nearer to it than
-    // to the floor, whose jump stops the 2 m/s, (rho/dt) U (x_f - x_w); the floor
-    // otherwise, along which the water slides freely. The hydrostatic rho g (y_f - y_w)
-    // is in both. (A dummy of the corner block taking the corner's diagonal normal, as its
-    // own nearest wall particle has, would get neither.)
+    // end. Every wall particle's pressure is its partner's plus rho g (y_f - y_w); the
+    // left wall and the corner block (where the condition holds both ways) add the jump
+    // that stops the 2 m/s, (rho/dt) U (x_f - x_w); the floor, along which the water
+    // slides, adds nothing.
     Column corner;
     corner.x.clear();
     corner.types.clear();
     corner.surface.clear();
     for (int b = -3; b < 10; ++b) {
-        for (int a = -3; a < (b < 0 ? 14 : 10); ++a) {  // the floor runs on beyond the water
+        for (int a = -3; a < (b < 0 ? 14 : 10); ++a) {
             const int layer = std::max(-1 - a, -1 - b);  // negative inside the water
             corner.x.emplace_back((a + 0.5) * corner.l0, (b + 0.5) * corner.l0, 0);
             corner.types.push_back(layer < 0 ? 0 : layer == 0 ? 1 : 2);
@@ -302,7 +300,7 @@ TEST_CASE("with Neumann layers and the divergence source, water running into a c
     const scalar speed = 2;
     PressureSystem system;
     const std::vector<scalar> p = solveProjectionForm(corner, Vector(-speed, -9.81 * corner.dt, 0), system);
-    std::size_t facingWall = 0, facingFloor = 0;
+    std::size_t ahead = 0, below = 0;
     for (std::size_t i = 0; i < corner.x.size(); ++i) {
         if (corner.types[i] == 0 || !system.solved(i)) {
             continue;
@@ -310,17 +308,14 @@ TEST_CASE("with Neumann layers and the divergence source, water running into a c
         const auto f = static_cast<std::size_t>(system.partnerOf[i]);
         const Vector& xf = corner.x[f];
         const Vector& xw = corner.x[i];
-        if (std::abs(xf.x() - xf.y()) < 1e-12) {
-            continue;  // on the diagonal: either surface is the nearest
-        }
-        const bool wall = xf.x() < xf.y();
-        (wall ? facingWall : facingFloor) += 1;
+        const bool wallAhead = xw.x() < 0;
+        (wallAhead ? ahead : below) += 1;
         const scalar hydrostatic = corner.rho * 9.81 * (xf.y() - xw.y());
-        const scalar stop = wall ? corner.rho / corner.dt * speed * (xf.x() - xw.x()) : 0;
+        const scalar stop = wallAhead ? corner.rho / corner.dt * speed * (xf.x() - xw.x()) : 0;
         INFO("wall particle at (" << xw.x() / corner.l0 << ", " << xw.y() / corner.l0 << ") l0, partner at ("
                                   << xf.x() / corner.l0 << ", " << xf.y() / corner.l0 << ") l0");
         CHECK(p[i] - p[f] == Approx(hydrostatic + stop));
     }
-    CHECK(facingWall > 20);
-    CHECK(facingFloor > 20);
+    CHECK(ahead > 20);
+    CHECK(below > 20);
 }

@@ -42,26 +42,27 @@ struct Corner {
 
 } // namespace
 
-TEST_CASE("wall normals point out of the solid, on the first layer only", "[wallNormals]")
+TEST_CASE("wall normals point out of the solid, and deeper layers take them", "[wallNormals]")
 {
     const Corner corner;
-    const Vector& bed = corner.normals[corner.at(8, -1)];
-    CHECK(bed.x() == Approx(0).margin(1e-12));
-    CHECK(bed.y() == Approx(1));
-    const Vector& side = corner.normals[corner.at(-1, 6)];
-    CHECK(side.x() == Approx(1));
-    CHECK(side.y() == Approx(0).margin(1e-12));
-    // Beside the corner the floor leans by a few degrees only.
-    const Vector& besideCorner = corner.normals[corner.at(0, -1)];
-    CHECK(besideCorner.y() > std::cos(0.15));
-    CHECK(besideCorner.x() > 0);
-    // The corner's own wall particle sees walls on three sides: no direction (the fluid
-    // there is stopped both ways).
+    for (const int layer : {0, 1, 2}) {
+        INFO("layer " << layer);
+        // Far from the corner, and on the floor right beside it.
+        for (const int a : {8, 0}) {
+            const Vector& bed = corner.normals[corner.at(a, -1 - layer)];
+            CHECK(bed.x() == Approx(0).margin(1e-12));
+            CHECK(bed.y() == Approx(1));
+        }
+        const Vector& side = corner.normals[corner.at(-1 - layer, 6)];
+        CHECK(side.x() == Approx(1));
+        CHECK(side.y() == Approx(0).margin(1e-12));
+    }
+    // The wall bends at the corner: no single direction, for its wall particle and the
+    // dummies of its block.
     CHECK(corner.normals[corner.at(-1, -1)].isZero());
-    // Dummies see walls on both sides; fluid particles are no wall.
-    CHECK(corner.normals[corner.at(8, -2)].isZero());
-    CHECK(corner.normals[corner.at(-3, 6)].isZero());
-    CHECK(corner.normals[corner.at(5, 5)].isZero());
+    CHECK(corner.normals[corner.at(-2, -2)].isZero());
+    CHECK(corner.normals[corner.at(-1, -3)].isZero());
+    CHECK(corner.normals[corner.at(5, 5)].isZero());  // fluid
 }
 
 TEST_CASE("a lone wall line has no normal", "[wallNormals]")

@@ -13,15 +13,24 @@ TEST_CASE("restart from a written time equals an uninterrupted run", "[solver][r
     spec.fluidColumns = 6;  // a small collapsing column, so that the state changes quickly
     spec.fluidRows = 10;
     spec.tankRows = 14;
-    const ParticleFields initial = test::makeTank(spec);
+    ParticleFields initial = test::makeTank(spec);
+    // The column's halves squeeze together at 1 m/s each, so that the fastest approach
+    // (2 m/s) sets the step with courantSpeed approach: a restart must find it at once.
+    for (std::size_t i = 0; i < initial.size(); ++i) {
+        if (initial.isFluid(i)) {
+            initial.U()[i].x() = initial.position()[i].x() < 0.5 * spec.fluidColumns * spec.l0 ? 1.0 : -1.0;
+        }
+    }
+    const std::string courantSpeed = GENERATE(as<std::string>{}, "particle", "approach");
+    INFO("courantSpeed " << courantSpeed);
 
-    const auto once = test::scratchCase("restart-once");
+    const auto once = test::scratchCase("restart-once-" + courantSpeed);
     test::CaseFiles files(spec);
-    files.text["system/controlDict"] += "endTime 0.06;\nwriteInterval 0.03;\n";
+    files.text["system/controlDict"] += "endTime 0.06;\nwriteInterval 0.03;\nmaxDeltaT 0.01;\ncourantSpeed " + courantSpeed + ";\n";
     files.write(once, initial);
     REQUIRE(test::runTool("mpsSolve", once).exitCode == 0);
 
-    const auto split = test::scratchCase("restart-split");
+    const auto split = test::scratchCase("restart-split-" + courantSpeed);
     files.text["system/controlDict"] += "endTime 0.03;\n";
     files.write(split, initial);
     REQUIRE(test::runTool("mpsSolve", split).exitCode == 0);
