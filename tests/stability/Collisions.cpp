@@ -5,14 +5,17 @@
 // speed the set-up supplies, sqrt(2 g H) with H the statistics' `height` (U itself for the
 // blocks, the fall from the drop's top for the drop): room for the splash jets.
 //
-// Open targets, [!mayfail] (measured 13 December 2026 at these settings): when the blocks
-// meet (t = 0.088 s) the pressure throws particles out at 12 U, the energy grows fourfold
-// and 4 particles go through the walls; the drop meets every bound but the energy (+6 % at
-// the impact). With the stabilised set (etc/caseDicts/stabilised) the drop meets every
-// bound (nothing lost, energy +0.00 %, 0.99 sqrt(2 g H)); the blocks lose nothing, but
-// their energy grows 6.4 % at the impact, their mean density error reaches 7.6 % and their
-// fastest particle 2.27 U: open targets. (Until 18:00 UTC the set's shifting added dr/dt to
-// the velocity and the drop gained 18 %.)
+// Open targets, [!mayfail] (measured 13 December 2026, 19:40 UTC, at these settings): when
+// the blocks meet (t = 0.088 s) the pressure throws particles out at 12 U (over the open
+// top: outflow, not lost) and the energy grows fourfold; the drop meets every bound but the energy (+6 % at the impact). With the
+// stabilised set (etc/caseDicts/stabilised) the drop meets every bound (nothing lost,
+// energy +0.00 %, 0.95 sqrt(2 g H)), and the blocks lose nothing, gain no energy (+0.01 %)
+// and keep a mean density error of 4.3 %; their fastest particle, 1.91 U today, stays an
+// open target: the jet where the two fronts close is 1.9 to 2.3 U at this resolution
+// depending on round-off, and 3 to 3.8 U at full resolution. (Before the set's Courant
+// number counted the approach of two fronts, they were squeezed within one step and the
+// energy grew 6 to 10 %; before the set's walls stopped only the approach across them,
+// the sliding blocks were kicked at the start.)
 
 #include "StabilityBounds.hpp"
 
@@ -57,21 +60,17 @@ TEST_CASE("drop into a pool: no energy gain (open target)", "[stability][dropImp
     test::checkNoEnergyGain(drop());
 }
 
-TEST_CASE("colliding blocks, stabilised set: nothing lost", "[stability][blockCollision][stabilised]")
-{
-    const auto& run = blocks("stabilised");
-    INFO(run.logTail());
-    REQUIRE(run.exitCode == 0);
-    CHECK(run.allFinite());
-    CHECK(run.min("minPairDistance") >= test::pairDistanceFloor);
-    test::checkNoParticleLost(run);
-}
-
-TEST_CASE("colliding blocks, stabilised set: density, energy and speed (open target)",
-          "[stability][blockCollision][stabilised][!mayfail]")
+TEST_CASE("colliding blocks, stabilised set: a stable run, nothing lost, no energy gain",
+          "[stability][blockCollision][stabilised]")
 {
     test::checkStableRun(blocks("stabilised"));
+    test::checkNoParticleLost(blocks("stabilised"));
     test::checkNoEnergyGain(blocks("stabilised"));
+}
+
+TEST_CASE("colliding blocks, stabilised set: bounded speed (open target)",
+          "[stability][blockCollision][stabilised][!mayfail]")
+{
     test::checkSpeedBound(blocks("stabilised"), 2);
 }
 

@@ -9,9 +9,10 @@
 // the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
 // 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
 // have left the domain or outrun 10 sqrt(2 g h) = 34 m/s. With the stabilised set
-// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and gains no energy (-0.02 %);
+// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and gains no energy (+0.08 %);
 // its fastest particle, 1.5 to 2.3 sqrt(2 g H) from one build to the next (round-off decides
-// which splash is fastest; 1.82 now, 2.33 at full resolution), stays an open target.
+// which splash is fastest; 1.99 at 19:40 UTC, 4.2 at full resolution, where a run-up jet
+// is kicked in the far corner), stays an open target.
 
 #include "StabilityBounds.hpp"
 
