@@ -269,12 +269,11 @@ scalar MpsSolver::maxFluidSpeed() const
 scalar MpsSolver::courantSpeed() const
 {
     const scalar speed = maxFluidSpeed();
-    const NeighbourList& list = currentNeighbours();
     if (control_.courantSpeed == ControlDict::CourantSpeed::particle) {
         return speed;
     }
     // The list and the masks are those of the last step (or of run()'s start).
-    return std::max(speed, maxApproachSpeed(list, particles_.position(), particles_.U(), fluidMask_,
+    return std::max(speed, maxApproachSpeed(currentNeighbours(), particles_.position(), particles_.U(), fluidMask_,
                                             kernel_.reNumberDensity));
 }
 
