@@ -5,6 +5,7 @@
 #include "core/ParticleFields.hpp"
 #include "mps/NeighbourList.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -40,5 +41,21 @@ inline std::vector<Vector> squareLattice(int columns, int rows, scalar l0)
 }
 
 inline std::vector<std::uint8_t> allOf(std::size_t n) { return std::vector<std::uint8_t>(n, 1); }
+
+// The corner of a tank at spacing l0: a floor and a left wall of one wall layer (type 1)
+// and two dummy layers (type 2) around fluid (type 0) of `columns` x `rows` points; the
+// floor runs on `floorBeyond` columns past the fluid. Point (a, b) lies at
+// ((a + 1/2) l0, (b + 1/2) l0), a and b from -3, row by row.
+inline void tankCorner(int columns, int rows, int floorBeyond, scalar l0, std::vector<Vector>& x,
+                       std::vector<label>& types)
+{
+    for (int b = -3; b < rows; ++b) {
+        for (int a = -3; a < (b < 0 ? columns + floorBeyond : columns); ++a) {
+            const int layer = std::max(-1 - a, -1 - b);  // negative inside the fluid
+            x.emplace_back((a + 0.5) * l0, (b + 0.5) * l0, 0.0);
+            types.push_back(layer < 0 ? 0 : layer == 0 ? 1 : 2);
+        }
+    }
+}
 
 } // namespace mps::test

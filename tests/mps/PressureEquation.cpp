@@ -288,14 +288,10 @@ TEST_CASE("with Neumann layers and the divergence source, water running into a c
     Column corner;
     corner.x.clear();
     corner.types.clear();
+    test::tankCorner(10, 10, 4, corner.l0, corner.x, corner.types);
     corner.surface.clear();
-    for (int b = -3; b < 10; ++b) {
-        for (int a = -3; a < (b < 0 ? 14 : 10); ++a) {
-            const int layer = std::max(-1 - a, -1 - b);  // negative inside the water
-            corner.x.emplace_back((a + 0.5) * corner.l0, (b + 0.5) * corner.l0, 0);
-            corner.types.push_back(layer < 0 ? 0 : layer == 0 ? 1 : 2);
-            corner.surface.push_back(layer < 0 && b == 9);
-        }
+    for (std::size_t i = 0; i < corner.x.size(); ++i) {
+        corner.surface.push_back(corner.types[i] == 0 && corner.x[i].y() > 9 * corner.l0);  // the top row
     }
     const scalar speed = 2;
     PressureSystem system;

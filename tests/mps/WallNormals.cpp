@@ -16,8 +16,8 @@ namespace {
 constexpr scalar l0 = 0.01;
 constexpr scalar re = 2.1 * l0;
 
-// The bed and the left wall of a tank, 3 layers each, fluid inside: layer k (0 = the wall
-// layer) lies at -(k + 1/2) l0 from the fluid region x, y > 0.
+// The bed and the left wall of a tank, 3 layers each, around 15 x 12 fluid points: layer k
+// (0 = the wall layer) lies at -(k + 1/2) l0 from the fluid region x, y > 0.
 struct Corner {
     std::vector<Vector> x;
     std::vector<label> types;
@@ -26,13 +26,7 @@ struct Corner {
 
     Corner()
     {
-        for (int b = -3; b < 12; ++b) {
-            for (int a = -3; a < 15; ++a) {
-                const int layer = std::max(-1 - a, -1 - b);  // -1 or less inside the fluid
-                x.emplace_back((a + 0.5) * l0, (b + 0.5) * l0, 0);
-                types.push_back(layer < 0 ? 0 : layer == 0 ? 1 : 2);
-            }
-        }
+        test::tankCorner(15, 12, 0, l0, x, types);
         list = test::bruteForceNeighbours(x, re);
         wallNormals(list, x, types, l0, normals);
     }

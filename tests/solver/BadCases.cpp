@@ -68,6 +68,13 @@ TEST_CASE("CHOLMOD and PCG are refused for the non-symmetric Neumann wall matrix
     }
 }
 
+TEST_CASE("an unknown face of the domain is named with the valid ones", "[solver][bad][outflow]")
+{
+    expectFailure("domainFace", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "domain { min (-0.1 -0.1 0); max (0.2 0.2 0); open (top); }\n";
+    }, "keyword 'open' in dictionary 'mpsSchemes.domain': unknown face 'top'; expected any of xMin xMax yMin yMax zMin zMax");
+}
+
 TEST_CASE("maxDeltaT must be positive", "[solver][bad]")
 {
     expectFailure("maxDeltaT", [](test::CaseFiles& f) {

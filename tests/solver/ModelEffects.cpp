@@ -70,19 +70,8 @@ TEST_CASE("collision keeps two approaching particles apart", "[solver][models][c
     spec.tankRows = 10;
     spec.fluidColumns = 0;
     spec.fluidRows = 0;
-    ParticleFields tank = test::makeTank(spec);
-    ParticleFields fields(tank.size() + 2);
-    for (std::size_t i = 0; i < tank.size(); ++i) {
-        fields.position()[i] = tank.position()[i];
-        fields.type()[i] = tank.type()[i];
-    }
-    fields.add<label>("shape", 0);
-    const std::size_t a = tank.size(), b = tank.size() + 1;
-    fields.position()[a] = Vector(0.04, 0.05, 0);
-    fields.position()[b] = Vector(0.06, 0.05, 0);
-    fields.U()[a] = Vector(1, 0, 0);
-    fields.U()[b] = Vector(-1, 0, 0);
-    fields.type()[a] = fields.type()[b] = static_cast<label>(ParticleType::fluid);
+    const ParticleFields fields =
+        test::emptyTankWith(spec, {Vector(0.04, 0.05, 0), Vector(0.06, 0.05, 0)}, {Vector(1, 0, 0), Vector(-1, 0, 0)});
 
     test::CaseFiles files(spec);
     files.text["system/controlDict"] += "endTime 0.02;\nwriteInterval 0.02;\n";

@@ -1,6 +1,6 @@
 // Particles leaving the domain: through a face the case declares open (the sky above an
 // open tank) they are outflow, by design; through any other face they are lost, with a
-// warning, and count towards the runaway limit.
+// warning, and count towards the runaway limit. (An unknown face name: BadCases.cpp.)
 
 #include "TankCase.hpp"
 
@@ -17,24 +17,9 @@ TEST_CASE("a particle leaving through an open face is outflow, one leaving throu
     test::TankSpec spec;
     spec.tankColumns = 10;
     spec.tankRows = 6;
-    spec.fluidColumns = 0;
-    spec.fluidRows = 0;
-    const ParticleFields tank = test::makeTank(spec);
-    ParticleFields fields(tank.size() + 3);
-    for (std::size_t i = 0; i < tank.size(); ++i) {
-        fields.position()[i] = tank.position()[i];
-        fields.type()[i] = tank.type()[i];
-    }
-    fields.add<label>("shape", 0);
-    const std::size_t rising = tank.size(), leaving = rising + 1, resting = rising + 2;
-    fields.position()[rising] = Vector(0.05, 0.04, 0);
-    fields.U()[rising] = Vector(0, 5, 0);
-    fields.position()[leaving] = Vector(0.145, 0.04, 0);
-    fields.U()[leaving] = Vector(5, 0, 0);
-    fields.position()[resting] = Vector(0.05, 0.005, 0);
-    for (const std::size_t i : {rising, leaving, resting}) {
-        fields.type()[i] = static_cast<label>(ParticleType::fluid);
-    }
+    const ParticleFields fields = test::emptyTankWith(
+        spec, {Vector(0.05, 0.04, 0), Vector(0.145, 0.04, 0), Vector(0.05, 0.005, 0)},  // rising, leaving, resting
+        {Vector(0, 5, 0), Vector(5, 0, 0), Vector::Zero()});
 
     test::CaseFiles files(spec);
     files.text["constant/mpsModels"] = "models ();\n";
@@ -56,23 +41,4 @@ TEST_CASE("a particle leaving through an open face is outflow, one leaving throu
     const Dictionary uniform = Dictionary::readFile(root / "0.02" / "uniform" / "time");
     CHECK(uniform.get<label>("removedParticles") == 2);
     CHECK(uniform.get<label>("outflowParticles") == 1);
-}
-
-TEST_CASE("an unknown face of the domain is named with the valid ones", "[solver][outflow][bad]")
-{
-    test::TankSpec spec;
-    spec.tankColumns = 6;
-    spec.tankRows = 6;
-    spec.fluidColumns = 4;
-    spec.fluidRows = 4;
-    test::CaseFiles files(spec);
-    files.text["system/controlDict"] += "endTime 0.002;\n";
-    files.text["system/mpsSchemes"] += "domain { min (-0.1 -0.1 0); max (0.2 0.2 0); open (top); }\n";
-    const auto root = test::scratchCase("outflowBadFace");
-    files.write(root, test::makeTank(spec));
-    const auto run = test::runTool("mpsSolve", root);
-    INFO(run.log);
-    CHECK(run.exitCode == 1);
-    CHECK_THAT(run.log, Catch::Contains("unknown face 'top'; expected any of xMin xMax yMin yMax zMin zMax"));
-    CHECK_THAT(run.log, Catch::Contains("mpsSchemes"));
 }

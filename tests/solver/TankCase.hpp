@@ -73,6 +73,28 @@ inline ParticleFields makeTank(const TankSpec& spec)
     return fields;
 }
 
+// The walls of an empty tank (spec's fluid ignored) and after them fluid particles at the
+// given positions and velocities, in that order.
+inline ParticleFields emptyTankWith(TankSpec spec, const std::vector<Vector>& positions,
+                                    const std::vector<Vector>& velocities)
+{
+    spec.fluidColumns = 0;
+    spec.fluidRows = 0;
+    const ParticleFields tank = makeTank(spec);
+    ParticleFields fields(tank.size() + positions.size());
+    for (std::size_t i = 0; i < tank.size(); ++i) {
+        fields.position()[i] = tank.position()[i];
+        fields.type()[i] = tank.type()[i];
+    }
+    fields.add<label>("shape", 0);
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+        fields.position()[tank.size() + k] = positions[k];
+        fields.U()[tank.size() + k] = velocities[k];
+        fields.type()[tank.size() + k] = static_cast<label>(ParticleType::fluid);
+    }
+    return fields;
+}
+
 // The text of each case file, by path relative to the case; tests edit entries before writing.
 struct CaseFiles {
     std::map<std::string, std::string> text;
