@@ -103,11 +103,19 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
     if (const Dictionary* equation = dict.findDict("pressureEquation")) {
         equation->checkKeywords({"relaxation", "compressibility", "divergenceSource"});
         s.divergenceSource = equation->getOrDefault<bool>("divergenceSource", false);
-        s.sourceRelaxation = positive(*equation, "relaxation", s.sourceRelaxation);
+        s.sourceRelaxation = equation->getOrDefault<scalar>("relaxation", s.sourceRelaxation);
         s.compressibility = equation->getOrDefault<scalar>("compressibility", s.compressibility);
-        if (s.sourceRelaxation > 1 || s.compressibility < 0) {
-            throw equation->error("relaxation", "relaxation must lie in (0, 1] and compressibility "
-                                                "must not be negative");
+        // Without the density source the divergence must drive the pressure on its own.
+        const bool relaxationValid = s.sourceRelaxation <= 1 &&
+                                     (s.divergenceSource ? s.sourceRelaxation >= 0 : s.sourceRelaxation > 0);
+        if (!relaxationValid) {
+            throw equation->error("relaxation", s.divergenceSource
+                                                    ? "relaxation must lie in [0, 1]"
+                                                    : "relaxation must lie in (0, 1] (0, no density "
+                                                      "source, needs divergenceSource yes)");
+        }
+        if (s.compressibility < 0) {
+            throw equation->error("compressibility", "compressibility must not be negative");
         }
     }
 

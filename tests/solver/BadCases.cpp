@@ -75,6 +75,16 @@ TEST_CASE("an unknown face of the domain is named with the valid ones", "[solver
     }, "keyword 'open' in dictionary 'mpsSchemes.domain': unknown face 'top'; expected any of xMin xMax yMin yMax zMin zMax");
 }
 
+TEST_CASE("the pressure equation needs a source", "[solver][bad]")
+{
+    expectFailure("noSource", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "pressureEquation { relaxation 0; }\n";
+    }, "relaxation must lie in (0, 1] (0, no density source, needs divergenceSource yes)");
+    expectFailure("compressibility", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "pressureEquation { compressibility -1e-9; }\n";
+    }, "compressibility must not be negative");
+}
+
 TEST_CASE("maxDeltaT must be positive", "[solver][bad]")
 {
     expectFailure("maxDeltaT", [](test::CaseFiles& f) {
