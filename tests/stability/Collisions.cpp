@@ -8,11 +8,12 @@
 // Open targets, [!mayfail] (measured 13 December 2026, 19:40 UTC, at these settings): when
 // the blocks meet (t = 0.088 s) the pressure throws particles out at 12 U (over the open
 // top: outflow, not lost) and the energy grows fourfold; the drop meets every bound but the energy (+6 % at the impact). With the
-// stabilised set (etc/caseDicts/stabilised) the drop meets every bound (nothing lost,
-// energy +0.00 %, 0.95 sqrt(2 g H)), and the blocks lose nothing, gain no energy (+0.01 %)
-// and keep a mean density error of 4.3 %; their fastest particle, 1.91 U today, stays an
-// open target: the jet where the two fronts close is 1.9 to 2.3 U at this resolution
-// depending on round-off, and 3 to 3.8 U at full resolution. (Before the set's Courant
+// stabilised set (etc/caseDicts/stabilised) the drop meets every bound (measured 13 December
+// 2026, 22:20 UTC: nothing lost, energy -0.00 %, 0.86 sqrt(2 g H)), and the blocks lose
+// nothing, gain no energy (+0.00 %) and keep a mean density error of 3.3 %; their fastest
+// particle, 1.93 U today, stays an open target: the jet where the two fronts close is 1.8
+// to 1.95 U at this resolution with maxCo or the relaxation 10 to 20 % either way (1.9 to
+// 2.3 U with the set's earlier 4 l0 Laplacian), and 3.1 U at full resolution. (Before the set's Courant
 // number counted the approach of two fronts, they were squeezed within one step and the
 // energy grew 6 to 10 %; before the set's walls stopped only the approach across them,
 // the sliding blocks were kicked at the start.)

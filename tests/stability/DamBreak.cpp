@@ -6,10 +6,10 @@
 // gains sqrt(2 g H), and the factor 2 leaves room for the jets of the impact.
 //
 // With the stabilised set (etc/caseDicts/stabilised) the dam break meets every bound
-// (measured 13 December 2026, 19:40 UTC: nothing lost, energy -0.00 %, 1.21 sqrt(2 g H))
-// and the wedge does too at this resolution (nothing lost, -0.00 %, 1.54 sqrt(2 g H);
-// 1.4 to 2.0 from one change of the schemes to the next), but at full resolution its
-// fastest particle reaches 2.9 to 3.5 sqrt(2 g H) where the surge meets the tip, so the
+// (measured 13 December 2026, 22:20 UTC: nothing lost, energy -0.00 %, 1.24 sqrt(2 g H))
+// and the wedge does too at this resolution (nothing lost, -0.00 %, 1.43 sqrt(2 g H); 1.2
+// to 1.95 with maxCo or the relaxation 10 to 20 % either way), but at full resolution its
+// fastest particle reaches 2.4 to 2.8 sqrt(2 g H) where the surge meets the tip, so the
 // wedge's speed stays an open target, [!mayfail]. With the paper's schemes, as committed,
 // these are open targets too: damBreak loses 6 particles, gains 17 % energy and reaches
 // 3.2 sqrt(2 g H); the wedge case loses none but gains 34 % and reaches 3.7 sqrt(2 g H).

@@ -9,10 +9,10 @@
 // the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
 // 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
 // have left the domain or outrun 10 sqrt(2 g h) = 34 m/s. With the stabilised set
-// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and gains no energy (+0.08 %);
-// its fastest particle, 1.5 to 2.3 sqrt(2 g H) from one build to the next (round-off decides
-// which splash is fastest; 1.99 at 19:40 UTC, 4.2 at full resolution, where a run-up jet
-// is kicked in the far corner), stays an open target.
+// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and gains no energy (-0.03 %,
+// 22:20 UTC); its fastest particle, 1.65 sqrt(2 g H) today and 1.3 to 2.0 with maxCo or
+// the relaxation 10 to 20 % either way (which splash is fastest is chaotic; 2.2 at full
+// resolution), stays an open target.
 
 #include "StabilityBounds.hpp"
 

@@ -7,8 +7,8 @@
 //
 // Open targets, [!mayfail] (measured 13 December 2026 at these settings): 4 particles leave
 // through the walls and the fastest reaches 4.4 sqrt(2 g h). With the stabilised set
-// (etc/caseDicts/stabilised) nothing is lost and the fastest stays at 1.26 sqrt(2 g h)
-// (at full resolution and twelve periods: 4.6, above the bound; docs/stability.md).
+// (etc/caseDicts/stabilised) nothing is lost and the fastest stays at 1.17 sqrt(2 g h)
+// (22:20 UTC; at full resolution and twelve periods 3.5, at the bound; docs/stability.md).
 
 #include "StabilityBounds.hpp"
 

@@ -9,8 +9,8 @@
 // starts to slosh within 0.5 s (docs/solver.md, "Still-tank investigation"). Measured 13
 // December 2026 at these settings: 2.9 m/s (bound 0.042 m/s), energy +18 %, 31 surface
 // particles deep inside, mean density error 1.2 %. The stabilised set (etc/caseDicts/
-// stabilised) meets every bound: 6 mm/s in the first steps, below 0.5 mm/s after 0.2 s,
-// energy +0.04 %, none deep, density error 0.22 %.
+// stabilised) meets every bound: at most 9 mm/s, in the first steps, energy -0.00 %, none
+// deep, density error 0.02 % (22:20 UTC).
 
 #include "StabilityBounds.hpp"
 

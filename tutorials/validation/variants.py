@@ -72,8 +72,9 @@ VARIANTS = {
                       {"system/mpsSolution": {"tolerance": "1e-4"}}),
     "tolerance1e-6": ("pressure tolerance 1e-6 instead of 1e-8",
                       {"system/mpsSolution": {"tolerance": "1e-6"}}),
-    "stabilised": ("etc/caseDicts/stabilised: neumannLayers walls, corrected hydrostatic minimum-pressure "
-                   "gradient, mixed source (relaxation 0.01), shifting that stops closing pairs", STABILISED),
+    "stabilised": ("etc/caseDicts/stabilised: 2.1 l0 Laplacian, neumannLayers walls, corrected hydrostatic "
+                   "minimum-pressure gradient, mixed source (relaxation 0.05), shifting that stops closing "
+                   "pairs, approach Courant number", STABILISED),
     "cellLinked": ("neighbourSearch cellLinked instead of smallCellVerlet",
                    _schemes("neighbourSearch", "cellLinked")),
 }
