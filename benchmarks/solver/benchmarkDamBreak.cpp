@@ -19,6 +19,7 @@
 #include "mps/FunctionObject.hpp"
 #include "mps/MpsSolver.hpp"
 
+#include <cstdlib>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -96,10 +97,24 @@ Measured run(const Setting& setting, const std::string& endTime, const std::stri
 
 } // namespace
 
+const char* usage = "Usage: benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]\n";
+
 int main(int argc, char* argv[])
 {
     try {
         const std::string endTime = argc > 1 ? argv[1] : "0.1";
+        if (endTime == "-h" || endTime == "-help" || endTime == "--help") {
+            std::cout << usage << "settings:";
+            for (const auto& s : settings) {
+                std::cout << ' ' << s.name;
+            }
+            std::cout << " (default all)\n";
+            return 0;
+        }
+        char* end = nullptr;
+        if (std::strtod(endTime.c_str(), &end) <= 0 || *end != '\0') {
+            throw std::runtime_error("endTime must be a positive number, not '" + endTime + "'\n" + usage);
+        }
         const std::string search = argc > 2 ? argv[2] : "smallCellVerlet";
         std::vector<const Setting*> chosen;
         for (int a = 3; a < argc; ++a) {
