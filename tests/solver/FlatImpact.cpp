@@ -137,11 +137,11 @@ TEST_CASE("a block stopped flat by a wall leaves the velocities of pressure-impu
     CHECK(fine.rmsError < 0.8 * medium.rmsError);
 
     // Where the free surface meets the wall the theory's velocity is singular: the top
-    // particle beside the wall rises at about (2/pi) ln(height/l0) times the speed, so
-    // each halving of l0 adds (2/pi) ln 2 = 0.44 of it. The fastest particle of a flat
-    // impact is set by the resolution, in the theory as in the method. Measured: 1.85,
-    // 2.32, 2.79 against the theory's 2.03, 2.49, 2.94 at those particles (with the 4 l0
-    // Laplacian 2.57, 3.36, 4.16: 0.8 more per halving).
+    // particle beside the wall rises at (2/pi) ln(height/l0) times the speed plus a
+    // constant, so each halving of l0 adds (2/pi) ln 2 = 0.44 of it. The fastest particle
+    // of a flat impact is set by the resolution, in the theory as in the method.
+    // Measured: 1.85, 2.32, 2.79 against the theory's 2.03, 2.49, 2.94 at those particles
+    // (with the 4 l0 Laplacian 2.57, 3.36, 4.16: 0.8 more per halving).
     INFO("corner rise " << coarse.cornerRise << ", " << medium.cornerRise << ", " << fine.cornerRise
                         << " against " << coarse.cornerTheory << ", " << medium.cornerTheory << ", "
                         << fine.cornerTheory);
