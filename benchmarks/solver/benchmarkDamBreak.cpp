@@ -95,9 +95,10 @@ Measured run(const Setting& setting, const std::string& endTime, const std::stri
     return {&setting, summary, cpu, solver.timers().seconds(mps::TimedStage::solve)};
 }
 
-} // namespace
+constexpr const char* usage =
+    "Usage: benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]\n";
 
-const char* usage = "Usage: benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]\n";
+} // namespace
 
 int main(int argc, char* argv[])
 {

@@ -60,8 +60,8 @@
 //     centred divergence, like n*, does not see rows moving against each other, but unlike
 //     n* it is zero for a fluid at rest whatever its neighbourhood, so surface and wall
 //     truncation no longer drive pressure. Off by default (the paper's source). With it,
-//     `relaxation 0` leaves the divergence alone: the exact projection of incompressible
-//     flow, in which n is free to drift.
+//     `relaxation 0` drops the density term; with `densityErrorCompensation no` as well, the
+//     step is the exact projection of incompressible flow, in which n is free to drift.
 //
 //     domain: particles leaving it are removed and counted. Default: the lattice bounds
 //     enlarged on every side by 10% of their largest extent plus 4 l0 (room for splashes

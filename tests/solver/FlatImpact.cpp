@@ -83,7 +83,8 @@ ImpactResult impact(int rows)
     // compressibility grow as 1/deltaT^2 and would dominate so short a step (the first
     // sets the pressure of the lattice's thinner neighbourhoods under the surface, the
     // second confines the pressure to the distance sound travels in the step, 1.5 cm at
-    // 20 rows). At the solver's own steps both are small beside an impact.
+    // 20 rows). At the solver's own steps both are small beside an impact. (ECS, which
+    // needs the last step's n, is zero in a first step.)
     files.text["system/mpsSchemes"] += "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n"
                                        "pressureEquation { relaxation 0; compressibility 0; }\n";
     const auto root = test::scratchCase("flatImpact" + std::to_string(rows));
