@@ -28,10 +28,11 @@ struct PressureImpulse {
     scalar length;
     scalar height;
 
+    // X > 0: at the wall itself the series does not decay.
     Vector velocityChange(scalar X, scalar Y) const
     {
         Vector change = Vector::Zero();
-        for (int n = 0;; ++n) {
+        for (int n = 0; n < 1000000; ++n) {
             const scalar k = (n + 0.5) * std::numbers::pi / height;
             // cosh(k (length - X)) / cosh(k length) and sinh(..) / cosh(..), without overflow.
             const scalar decay = std::exp(-k * X);
@@ -41,9 +42,10 @@ struct PressureImpulse {
             change.x() += coefficient * std::cos(k * Y) * (decay + mirror) / norm;
             change.y() += coefficient * std::sin(k * Y) * (decay - mirror) / norm;
             if (decay < 1e-12) {
-                return change;
+                break;
             }
         }
+        return change;
     }
 };
 
@@ -73,12 +75,11 @@ ImpactResult impact(int rows)
     test::CaseFiles files(spec);
     files.text["constant/g"] = "dimensions [0 1 -2 0 0 0 0];\nvalue (0 0 0);\n";
     files.text["constant/mpsModels"] = "models ();\n";
-    std::ostringstream control;
-    control.precision(17);
-    control << "startFrom latestTime;\nstartTime 0;\nstopAt endTime;\nendTime " << deltaT << ";\ndeltaT "
-            << deltaT << ";\nwriteControl timeStep;\nwriteInterval 1;\nwriteFormat binary;\n"
-            << "writePrecision 17;\ntimeFormat general;\ntimePrecision 10;\nadjustTimeStep no;\nfunctions { }\n";
-    files.text["system/controlDict"] = control.str();
+    std::ostringstream oneStep;  // later entries win over the shared controlDict's
+    oneStep.precision(17);
+    oneStep << "endTime " << deltaT << ";\ndeltaT " << deltaT << ";\nadjustTimeStep no;\n"
+            << "writeControl timeStep;\nwriteInterval 1;\nwritePrecision 17;\n";
+    files.text["system/controlDict"] += oneStep.str();
     // The impact is the projection's alone: the density source and the artificial
     // compressibility grow as 1/deltaT^2 and would dominate so short a step (the first
     // sets the pressure of the lattice's thinner neighbourhoods under the surface, the
