@@ -19,12 +19,13 @@
 //
 // Usage
 //     mpsFreeSurface [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero]
-//                    [-method numberDensity|coveredCircle]
+//                    [-method numberDensity|coveredCircle] [-threads N]
 
 #include "core/Application.hpp"
 #include "core/ControlDict.hpp"
 #include "core/TimeFolder.hpp"
 #include "core/TimeSelection.hpp"
+#include "numerics/solver/Threads.hpp"
 #include "core/CaseLattice.hpp"
 #include "numerics/solver/MpsSchemes.hpp"
 #include "post/FreeSurfaceMarker.hpp"
@@ -61,7 +62,9 @@ int main(int argc, char* argv[])
         "method", po::value<std::string>(),
         "free-surface detection: numberDensity or coveredCircle (default: system/mpsSchemes)");
 
+    mps::numerics::addThreadsOption(app);
     return app.run(argc, argv, [](const mps::Arguments& args) {
+        mps::logInfo("Threads: " + std::to_string(mps::numerics::configureThreads(args)));
         const mps::Case& simulationCase = args.simulationCase();
         const auto lattice = mps::CaseLattice::read(simulationCase);
         const auto schemes = readSchemes(args, simulationCase);

@@ -12,12 +12,13 @@
 //     (e.g. solverStatistics) are skipped with a note.
 //
 // Usage
-//     mpsProbes [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero] [-dict FILE]
+//     mpsProbes [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero] [-dict FILE] [-threads N]
 
 #include "core/Application.hpp"
 #include "core/ControlDict.hpp"
 #include "core/TimeFolder.hpp"
 #include "core/TimeSelection.hpp"
+#include "numerics/solver/Threads.hpp"
 #include "numerics/functionObjects/FunctionObject.hpp"
 #include "post/PostFunctionObjects.hpp"
 
@@ -55,7 +56,9 @@ int main(int argc, char* argv[])
     app.options().add_options()(
         "dict", po::value<std::string>(), "read the function objects from this file instead of controlDict");
 
+    mps::numerics::addThreadsOption(app);
     return app.run(argc, argv, [](const mps::Arguments& args) {
+        mps::logInfo("Threads: " + std::to_string(mps::numerics::configureThreads(args)));
         const mps::Case& simulationCase = args.simulationCase();
         const auto functions = readFunctions(args, simulationCase);
 

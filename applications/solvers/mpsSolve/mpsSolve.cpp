@@ -7,11 +7,12 @@
 //     constant/mpsModels and the start time folder; writes time folders. See docs/solver.md.
 //
 // Usage
-//     mpsSolve -case DIR
+//     mpsSolve -case DIR [-threads N]
 
 #include "core/Application.hpp"
 #include "numerics/functionObjects/FunctionObject.hpp"
 #include "numerics/solver/MpsSolver.hpp"
+#include "numerics/solver/Threads.hpp"
 #include "post/PostFunctionObjects.hpp"
 
 #include <iostream>
@@ -19,7 +20,9 @@
 int main(int argc, char* argv[])
 {
     mps::Application app("mpsSolve", "Solves incompressible free-surface flow with the MPS method");
+    mps::numerics::addThreadsOption(app);
     return app.run(argc, argv, [](const mps::Arguments& args) {
+        mps::numerics::configureThreads(args);  // the solver's log says how many
         // The solver's own function objects and the samplers of libs/post.
         const mps::numerics::FunctionObjectTypes functionObjects(
             "function object type", mps::numerics::solverFunctionObjects(), mps::post::postFunctionObjects());

@@ -1,6 +1,7 @@
 #include "numerics/solver/Threads.hpp"
 
 #include <cstdlib>
+#include <string>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -8,10 +9,40 @@
 
 namespace mps::numerics {
 
+namespace {
+
+bool requestedByOption = false;  // -threads was given: later calls keep its count
+
+} // namespace
+
+void addThreadsOption(Application& app)
+{
+    app.options().add_options()("threads", boost::program_options::value<int>(),
+                                "OpenMP threads (default: OMP_NUM_THREADS, else 1)");
+}
+
+int configureThreads(const Arguments& args)
+{
+    if (!args.has("threads")) {
+        return configureThreads();
+    }
+    const int threads = args.get<int>("threads");
+    if (threads < 1) {
+        throw Error("option -threads: expected a thread count of at least 1, not " + std::to_string(threads));
+    }
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+    requestedByOption = true;
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
 int configureThreads()
 {
 #ifdef _OPENMP
-    if (std::getenv("OMP_NUM_THREADS") == nullptr) {
+    if (!requestedByOption && std::getenv("OMP_NUM_THREADS") == nullptr) {
         omp_set_num_threads(1);
     }
     return omp_get_max_threads();

@@ -1,17 +1,30 @@
 #pragma once
 // Description
-//     How many OpenMP threads a solver run uses. Like an OpenFOAM solver, which runs serial
-//     unless started in parallel, mpsSolve uses one thread unless OMP_NUM_THREADS asks for
-//     more: on a machine whose cores are shared with other work, threads that wait for a
-//     descheduled partner at every barrier made the l0 = 0.005 m dam break 2.7 times slower
-//     (970 s against 359 s, the neighbour search 11 times; docs/validation.md).
+//     How many OpenMP threads a tool uses: `-threads N` when given, else OMP_NUM_THREADS
+//     when set, else one. Like an OpenFOAM solver, which runs serial unless started in
+//     parallel, the default is one thread: on a machine whose cores are shared with other
+//     work, threads that wait for a descheduled partner at every barrier made the
+//     l0 = 0.005 m dam break 2.7 times slower (970 s against 359 s, the neighbour search 11
+//     times; docs/validation.md), and on two free cores a second thread gains 0.9 to 1.3
+//     times today (issue 17).
 //
 // Usage
-//     OMP_NUM_THREADS=2 mpsSolve -case damBreak
+//     mpsSolve -case damBreak -threads 2          // or: OMP_NUM_THREADS=2 mpsSolve ...
+//     app.options() gets it from addThreadsOption(app); in run(): configureThreads(args)
+
+#include "core/Application.hpp"
 
 namespace mps::numerics {
 
-// Sets one thread unless OMP_NUM_THREADS is set; returns the number of threads in use.
+// Adds `-threads N` to a tool's options.
+void addThreadsOption(Application& app);
+
+// Sets the thread count from -threads (an Error unless it is at least 1), else as
+// configureThreads(); returns the count in use.
+int configureThreads(const Arguments& args);
+
+// Keeps a count set before by -threads; else OMP_NUM_THREADS when set, else one. Returns
+// the count in use.
 int configureThreads();
 
 } // namespace mps::numerics
