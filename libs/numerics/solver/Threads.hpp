@@ -5,8 +5,8 @@
 //     parallel, the default is one thread: on a machine whose cores are shared with other
 //     work, threads that wait for a descheduled partner at every barrier made the
 //     l0 = 0.005 m dam break 2.7 times slower (970 s against 359 s, the neighbour search 11
-//     times; docs/validation.md), and on two free cores a second thread gains 0.9 to 1.3
-//     times today (issue 17).
+//     times; docs/validation.md). A second thread gains 1.25 to 1.63 times on the
+//     damBreak tutorial (numerics/Parallel.hpp).
 //
 // Usage
 //     mpsSolve -case damBreak -threads 2          // or: OMP_NUM_THREADS=2 mpsSolve ...
