@@ -50,6 +50,17 @@ TEST_CASE("dam break: nothing lost, no energy gain, bounded speed (open target)"
     checkAllBounds(damBreak());
 }
 
+// Issue 16: standard MPS codes run this case without shifting, so must the default method.
+// Measured 20 December 2026 at the case's l0 = 0.01: the run blows up at t = 0.08 s (120
+// particles thrown out).
+TEST_CASE("dam break without shifting: nothing lost to 0.6 s (open target)",
+          "[stability][damBreak][noShifting][!mayfail]")
+{
+    const auto& run = test::stabilityRun("damBreak", {"-time", "0.342857", "-without", "shifting"});
+    test::checkStableRun(run);
+    test::checkNoParticleLost(run);
+}
+
 TEST_CASE("dam break over a wedge: a stable run", "[stability][wedge]")
 {
     test::checkStableRun(wedge());

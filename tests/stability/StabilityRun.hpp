@@ -32,6 +32,7 @@
 namespace mps::test {
 
 struct StabilityRun {
+    std::string label;  // case-settings, as in the scratch folder's name
     std::filesystem::path root;
     int exitCode = -1;
     std::string log;  // log.mpsSolve
@@ -198,19 +199,29 @@ struct StabilityRuns {
 };
 
 // The run of `name` with these options, made once per test program: a case's bounds that
-// the solver meets and its open targets are separate test cases over the same run.
+// the solver meets and its open targets are separate test cases over the same run. Runs of
+// one case and settings with other options get the folder name's label a number.
 // `settings` names a set of etc/caseDicts (runCase -settings), "" the case's own.
 inline const StabilityRun& stabilityRun(const std::string& name, std::vector<std::string> options,
                                         const std::string& settings = "")
 {
     static StabilityRuns runs;
-    const std::string label = settings.empty() ? name : name + "-" + settings;
-    auto found = runs.byName.find(label);
+    std::string label = settings.empty() ? name : name + "-" + settings;
+    if (!settings.empty()) {
+        options.insert(options.end(), {"-settings", settings});
+    }
+    std::string key = label;  // one run per case, settings and options
+    for (const auto& option : options) {
+        key += " " + option;
+    }
+    auto found = runs.byName.find(key);
     if (found == runs.byName.end()) {
-        if (!settings.empty()) {
-            options.insert(options.end(), {"-settings", settings});
-        }
-        found = runs.byName.emplace(label, runStabilityCase(name, options, label)).first;
+        const auto sameLabel = std::count_if(runs.byName.begin(), runs.byName.end(),
+                                             [&](const auto& entry) { return entry.second.label == label; });
+        const std::string folderLabel = sameLabel == 0 ? label : label + "-" + std::to_string(sameLabel + 1);
+        StabilityRun run = runStabilityCase(name, options, folderLabel);
+        run.label = label;
+        found = runs.byName.emplace(key, std::move(run)).first;
     }
     return found->second;
 }
