@@ -129,9 +129,8 @@ void Probes::openFiles(const ParticleFields& particles)
         const std::string note = "Mean over a face of diameter " + formatValue(face_->diameter(), precision_) +
                                  " m (" + std::to_string(face_->pointsPerFace()) +
                                  " points, dry ones as 0): nan where the whole face is dry";
-        faceFiles_.emplace_back(f, std::make_unique<SampleFile>(SampleFile::perLocation(
-                                       folder_ / (fields_[f] + "Face"), "Probe", sampler_.points(), precision_,
-                                       {note})));
+        faceFiles_.push_back(std::make_unique<SampleFile>(SampleFile::perLocation(
+            folder_ / (fields_[f] + "Face"), "Probe", sampler_.points(), precision_, {note})));
     }
 }
 
@@ -158,8 +157,8 @@ void Probes::sample(const numerics::ParticleState& state)
     }
     if (face_) {
         face_->locate(particles);
-        for (const auto& [f, file] : faceFiles_) {
-            file->writeRow(state.time, face_->sample(particles.get<scalar>(fields_[f])));
+        for (std::size_t f = 0; f < fields_.size(); ++f) {
+            faceFiles_[f]->writeRow(state.time, face_->sample(particles.get<scalar>(fields_[f])));
         }
     }
 }

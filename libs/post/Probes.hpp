@@ -38,7 +38,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace mps::post {
@@ -64,8 +63,7 @@ private:
     PointSampler sampler_;
     std::optional<SensorFace> face_;
     std::vector<std::unique_ptr<SampleFile>> files_;  // one per field, in fields_ order
-    // With a face: one per scalar field, (field index, file).
-    std::vector<std::pair<std::size_t, std::unique_ptr<SampleFile>>> faceFiles_;
+    std::vector<std::unique_ptr<SampleFile>> faceFiles_;  // with a face: one per field, in fields_ order
 };
 
 } // namespace mps::post

@@ -2,7 +2,7 @@
 
 #include "numerics/neighbours/NeighbourSearch.hpp"
 #include "numerics/operators/Kernel.hpp"
-#include "post/PointSampler.hpp"
+#include "numerics/operators/KernelConstants.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,6 @@
 
 #include "numerics/neighbours/NeighbourSearch.hpp"
 
-
 namespace mps::numerics {
 
 namespace {
