@@ -32,7 +32,6 @@
 namespace mps::test {
 
 struct StabilityRun {
-    std::string label;  // case-settings, as in the scratch folder's name
     std::filesystem::path root;
     int exitCode = -1;
     std::string log;  // log.mpsSolve
@@ -206,22 +205,21 @@ inline const StabilityRun& stabilityRun(const std::string& name, std::vector<std
                                         const std::string& settings = "")
 {
     static StabilityRuns runs;
-    std::string label = settings.empty() ? name : name + "-" + settings;
+    const std::string label = settings.empty() ? name : name + "-" + settings;
     if (!settings.empty()) {
         options.insert(options.end(), {"-settings", settings});
     }
-    std::string key = label;  // one run per case, settings and options
+    std::string key = label;  // one run per case, settings and options: "label option ..."
     for (const auto& option : options) {
         key += " " + option;
     }
     auto found = runs.byName.find(key);
     if (found == runs.byName.end()) {
-        const auto sameLabel = std::count_if(runs.byName.begin(), runs.byName.end(),
-                                             [&](const auto& entry) { return entry.second.label == label; });
+        const auto sameLabel = std::count_if(runs.byName.begin(), runs.byName.end(), [&](const auto& entry) {
+            return entry.first == label || entry.first.rfind(label + " ", 0) == 0;
+        });
         const std::string folderLabel = sameLabel == 0 ? label : label + "-" + std::to_string(sameLabel + 1);
-        StabilityRun run = runStabilityCase(name, options, folderLabel);
-        run.label = label;
-        found = runs.byName.emplace(key, std::move(run)).first;
+        found = runs.byName.emplace(key, runStabilityCase(name, options, folderLabel)).first;
     }
     return found->second;
 }
