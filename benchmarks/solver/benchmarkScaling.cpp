@@ -2,7 +2,8 @@
 //     benchmarkScaling: how the cost of a step grows with the particle count. The paper's
 //     dam break (a 0.6 x 0.3 m column in a 1.61 x 0.6 m tank, one wall and two dummy layers)
 //     at 10^4 fluid particles and up by factors of about 3, each run for the same number of
-//     fixed steps from rest with the solver's defaults, one run per size in one process.
+//     fixed steps from rest with the solver's defaults (or the schemes and pressure solver
+//     given), one run per size in one process.
 //     Per size: all particles, microseconds per particle-step (all particles, wall time),
 //     its ratio to the smallest size's (1 for a linear cost), the mean pressure iterations
 //     per step and bytes per particle (the growth of the process's peak resident memory
@@ -10,7 +11,9 @@
 //     is that size's).
 //
 // Usage
-//     benchmarkScaling [-maxParticles 1000000] [-steps 10]
+//     benchmarkScaling [-maxParticles 1000000] [-steps 10] [-schemes ENTRIES] [-pressure ENTRIES]
+//     benchmarkScaling -schemes "wallBoundary dummyParticles;" -pressure "solver PCG; preconditioner BoomerAMG;"
+//         ENTRIES: system/mpsSchemes entries, and entries of system/mpsSolution's pressure
 //     OMP_NUM_THREADS=2 benchmarkScaling ...     (one thread by default, as mpsSolve)
 
 #include "TankCase.hpp"
@@ -92,21 +95,29 @@ int main(int argc, char* argv[])
     try {
         long maxParticles = 1000000;
         long steps = 10;
+        std::string schemes;
+        std::string pressure;
         for (int a = 1; a < argc; ++a) {
             const std::string option = argv[a];
             if (option == "-maxParticles") {
                 maxParticles = positiveOption(a, argc, argv);
             } else if (option == "-steps") {
                 steps = positiveOption(a, argc, argv);
+            } else if ((option == "-schemes" || option == "-pressure") && a + 1 < argc) {
+                (option == "-schemes" ? schemes : pressure) = argv[++a];
             } else if (option == "-h" || option == "-help" || option == "--help") {
-                std::cout << "Usage: benchmarkScaling [-maxParticles 1000000] [-steps 10]\n";
+                std::cout << "Usage: benchmarkScaling [-maxParticles 1000000] [-steps 10] [-schemes ENTRIES] "
+                             "[-pressure ENTRIES]\n";
                 return 0;
             } else {
-                throw std::runtime_error("unknown option '" + option + "'; valid: -maxParticles N, -steps N");
+                throw std::runtime_error("unknown option '" + option + "'; valid: -maxParticles N, -steps N, "
+                                         "-schemes ENTRIES, -pressure ENTRIES");
             }
         }
         const double baseline = peakResidentBytes();
-        std::cout << "dam break from rest, " << steps << " fixed steps per size, the solver's defaults\n\n"
+        std::cout << "dam break from rest, " << steps << " fixed steps per size, the solver's defaults"
+                  << (schemes.empty() ? "" : ", mpsSchemes { " + schemes + " }")
+                  << (pressure.empty() ? "" : ", pressure { " + pressure + " }") << "\n\n"
                   << "fluid particles  all particles        l0  us/particle-step  / smallest  "
                      "iterations  bytes/particle\n";
         double smallest = 0;
@@ -122,8 +133,8 @@ int main(int argc, char* argv[])
             control << std::setprecision(17) << "adjustTimeStep no;\ndeltaT " << deltaT << ";\nendTime "
                     << deltaT * (static_cast<double>(steps) + 0.5) << ";\nwriteInterval 1e9;\n";
             files.text["system/controlDict"] += control.str();
-            files.text["system/mpsSchemes"] = "";
-            files.text["system/mpsSolution"] = "pressure { tolerance 1e-8; maxIter 5000; }\n";
+            files.text["system/mpsSchemes"] = schemes + "\n";
+            files.text["system/mpsSolution"] = "pressure { tolerance 1e-8; maxIter 5000; " + pressure + " }\n";
             const auto root = std::filesystem::temp_directory_path() /
                               ("mps-benchmark-scaling-" + std::to_string(::getpid()));
             files.write(root, fields);

@@ -12,13 +12,15 @@
 
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 using namespace mps;
 using namespace mps::numerics;
 
 namespace {
 
-// A 10 x 12 block of fluid on a floor of one wall layer and two dummy layers, top row
-// flagged as free surface, particles predicted to have fallen by g dt^2.
+// A block of fluid, 10 x 12 unless given, on a floor of one wall layer and two dummy
+// layers, top row flagged as free surface, particles predicted to have fallen by g dt^2.
 struct Column {
     scalar l0 = 0.01, rho = 1000, dt = 1e-3;
     std::vector<Vector> x;
@@ -28,10 +30,10 @@ struct Column {
     std::vector<scalar> n;
     std::vector<std::uint8_t> surface;
 
-    Column()
+    explicit Column(int columns = 10, int rows = 12)
     {
-        for (int b = -3; b < 12; ++b) {
-            for (int a = 0; a < 10; ++a) {
+        for (int b = -3; b < rows; ++b) {
+            for (int a = 0; a < columns; ++a) {
                 x.emplace_back((a + 0.5) * l0, (b + 0.5) * l0, 0);
                 types.push_back(b >= 0 ? 0 : b == -1 ? 1 : 2);
                 if (b >= 0) {
@@ -44,7 +46,7 @@ struct Column {
         numberDensity(list, kernel.reNumberDensity, test::allOf(x.size()), n);
         surface.assign(x.size(), 0);
         for (std::size_t i = 0; i < x.size(); ++i) {
-            surface[i] = types[i] == 0 && x[i].y() > 11 * l0;
+            surface[i] = types[i] == 0 && x[i].y() > (rows - 1) * l0;
         }
     }
 
@@ -60,16 +62,26 @@ struct Column {
     }
 };
 
+SolveResult solveWith(const std::string& solver, const PressureSystem& system, const std::string& preconditioner,
+                      scalar tolerance, DenseVector& x)
+{
+    std::ostringstream text;
+    text << "solver " << solver << "; preconditioner " << preconditioner << "; tolerance " << tolerance << ";";
+    const Dictionary pressure = Dictionary::parse(text.str(), "mpsSolution.pressure");
+    x = DenseVector::Zero(static_cast<Eigen::Index>(system.size()));
+    const SolveResult result = PressureSolver::New(pressure, PressureSolverSettings::read(pressure))
+                                   ->solve(system.matrix, system.source, x);
+    INFO(solver << " (" << preconditioner << "): residual " << result.residual);
+    CHECK(result.converged);
+    CHECK(result.residual < 10 * tolerance);
+    return result;
+}
+
 DenseVector solveWith(const std::string& solver, const PressureSystem& system,
                       const std::string& preconditioner = "diagonal")
 {
-    const Dictionary pressure = Dictionary::parse(
-        "solver " + solver + "; preconditioner " + preconditioner + "; tolerance 1e-12;", "mpsSolution.pressure");
-    DenseVector x = DenseVector::Zero(static_cast<Eigen::Index>(system.size()));
-    const SolveResult result = PressureSolver::New(pressure, PressureSolverSettings::read(pressure))
-                                   ->solve(system.matrix, system.source, x);
-    INFO(solver << ": residual " << result.residual);
-    CHECK(result.converged);
+    DenseVector x;
+    const SolveResult result = solveWith(solver, system, preconditioner, 1e-12, x);
     CHECK(result.residual < 1e-9);
     return x;
 }
@@ -112,7 +124,7 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     }
     const DenseVector lu = solveWith("UMFPACK", standard);
     CHECK((solveWith("CHOLMOD", standard) - lu).norm() < 1e-9 * lu.norm());
-    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky"}) {
+    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky", "BoomerAMG"}) {
         INFO("PCG (" << preconditioner << ")");
         CHECK((solveWith("PCG", standard, preconditioner) - lu).norm() < 1e-7 * lu.norm());
     }
@@ -127,6 +139,46 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     }
 }
 
+TEST_CASE("BoomerAMG gives the direct solver's pressure in iterations that hardly grow with the size",
+          "[pressure][multigrid]")
+{
+    // 16 times the unknowns: the diagonal preconditioner's iterations grow about as the
+    // square root of the count (4 times), multigrid's at most as its fourth root (twice).
+    int iterations[2] = {0, 0};
+    int diagonalIterations[2] = {0, 0};
+    for (const int size : {0, 1}) {
+        const int side = size == 0 ? 20 : 80;
+        const Column column(side, side);
+        const PressureSystem system = column.assemble("dummyParticles");
+        const DenseVector direct = solveWith("CHOLMOD", system);
+        DenseVector x;
+        iterations[size] = solveWith("PCG", system, "BoomerAMG", 1e-10, x).iterations;
+        CHECK((x - direct).norm() < 1e-8 * direct.norm());
+        diagonalIterations[size] = solveWith("PCG", system, "diagonal", 1e-10, x).iterations;
+    }
+    INFO("BoomerAMG iterations " << iterations[0] << " -> " << iterations[1] << ", diagonal "
+                                 << diagonalIterations[0] << " -> " << diagonalIterations[1]);
+    CHECK(iterations[1] <= 2 * iterations[0]);
+    CHECK(diagonalIterations[1] >= 3 * diagonalIterations[0]);
+    CHECK(4 * iterations[1] <= diagonalIterations[1]);
+}
+
+TEST_CASE("an unknown BoomerAMG setting names its file, line and the valid ones", "[pressure][multigrid]")
+{
+    const Dictionary coarsening = Dictionary::parse(
+        "pressure\n{\n    solver PCG;\n    preconditioner BoomerAMG;\n    coarsening RS;\n}", "mpsSolution");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(coarsening.subDict("pressure")),
+                      "mpsSolution:5: keyword 'coarsening' in dictionary 'mpsSolution.pressure': unknown BoomerAMG "
+                      "coarsening 'RS'; valid names: Falgout HMIS PMIS");
+    const Dictionary smoother = Dictionary::parse("smoother l1GaussSeidl;", "pressure");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(smoother),
+                      Catch::Contains("unknown BoomerAMG smoother 'l1GaussSeidl'; valid names: Chebyshev GaussSeidel "
+                                      "l1GaussSeidel l1Jacobi; did you mean 'l1GaussSeidel'?"));
+    const Dictionary threshold = Dictionary::parse("strongThreshold 1.5;", "pressure");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(threshold),
+                      Catch::Contains("strongThreshold must lie between 0 and 1, not 1.5"));
+}
+
 TEST_CASE("an unknown pressure solver lists the valid ones", "[pressure]")
 {
     const Dictionary dict = Dictionary::parse("pressure\n{\n    solver GMRES;\n}", "mpsSolution");
@@ -139,7 +191,8 @@ TEST_CASE("a preconditioner of the other iterative solver is refused", "[pressur
 {
     const Dictionary pcg = Dictionary::parse("solver PCG; preconditioner ILUT;", "pressure");
     CHECK_THROWS_WITH(PressureSolver::New(pcg, {}),
-                      Catch::Contains("unknown PCG preconditioner 'ILUT'; valid names: diagonal incompleteCholesky none"));
+                      Catch::Contains("unknown PCG preconditioner 'ILUT'; valid names: BoomerAMG diagonal "
+                                      "incompleteCholesky none"));
     const Dictionary bicgstab = Dictionary::parse("solver BiCGSTAB; preconditioner incompleteCholesky;", "pressure");
     CHECK_THROWS_WITH(PressureSolver::New(bicgstab, {}),
                       Catch::Contains("unknown BiCGSTAB preconditioner 'incompleteCholesky'; valid names: ILUT "

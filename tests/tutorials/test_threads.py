@@ -1,5 +1,5 @@
-"""-threads N on the tools that compute: the log says how many threads run, and a count
-below one is an error that names the option."""
+"""-threads N on the tools that compute: the log says how many threads run (by default the
+cores the process may use), and a count below one is an error that names the option."""
 
 import os
 import re
@@ -36,9 +36,11 @@ class Threads(unittest.TestCase):
         shutil.rmtree(cls.case, ignore_errors=True)
 
     @classmethod
-    def tool(cls, name, *arguments):
+    def tool(cls, name, *arguments, threadsVariable=None):
         env = dict(os.environ, MPS_PROJECT_DIR=PROJECT)
         env.pop("OMP_NUM_THREADS", None)
+        if threadsVariable:
+            env["OMP_NUM_THREADS"] = threadsVariable
         return subprocess.run([os.path.join(BIN, name), "-case", cls.case] + list(arguments),
                               capture_output=True, text=True, env=env)
 
@@ -48,7 +50,16 @@ class Threads(unittest.TestCase):
         self.assertRegex(done.stdout, r"Threads: 2\b")
         done = self.tool("mpsSolve")
         self.assertEqual(done.returncode, 0, done.stderr)
-        self.assertRegex(done.stdout, r"Threads: 1\b")  # the default without OMP_NUM_THREADS
+        # Without OMP_NUM_THREADS: the cores this process may run on.
+        self.assertRegex(done.stdout, r"Threads: %d\b" % len(os.sched_getaffinity(0)))
+
+    def test_solver_takes_omp_num_threads_unless_told_otherwise(self):
+        done = self.tool("mpsSolve", threadsVariable="1")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertRegex(done.stdout, r"Threads: 1\b")
+        done = self.tool("mpsSolve", "-threads", "2", threadsVariable="1")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertRegex(done.stdout, r"Threads: 2\b")
 
     def test_post_processing_tools_take_threads(self):
         for name in ("mpsProbes", "mpsFreeSurface"):

@@ -1,6 +1,7 @@
 #include "numerics/pressure/PressureSolver.hpp"
 
 #include "numerics/Parallel.hpp"
+#include "numerics/pressure/ConjugateGradient.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
@@ -15,16 +16,13 @@ namespace {
 
 using ColumnMatrix = Eigen::SparseMatrix<scalar, Eigen::ColMajor, int>;
 
-// An Eigen Krylov solver, warm-started. `Negate`: it works on -A (conjugate gradients need a
-// positive definite matrix; the pressure matrix is negative definite).
-template <class Solver, bool Negate> class IterativeSolver final : public PressureSolver {
+// Eigen's BiCGSTAB, warm-started.
+template <class Preconditioner> class BiCGSTAB final : public PressureSolver {
 public:
-    IterativeSolver(const PressureSolverSettings& settings, std::string description)
-        : description_(std::move(description))
+    BiCGSTAB(const PressureSolverSettings& settings, std::string description) : description_(std::move(description))
     {
         solver_.setTolerance(settings.tolerance);
         solver_.setMaxIterations(settings.maxIter);
-        using Preconditioner = std::remove_reference_t<decltype(solver_.preconditioner())>;
         if constexpr (std::is_same_v<Preconditioner, Eigen::IncompleteLUT<scalar, int>>) {
             solver_.preconditioner().setDroptol(settings.dropTolerance);
             solver_.preconditioner().setFillfactor(settings.fillFactor);
@@ -37,33 +35,50 @@ public:
         // barriers cost more than they save (measured on the 7200-particle dam break on two
         // shared cores: the solve took 17x longer on two threads than on one).
         Eigen::setNbThreads(A.rows() >= parallelThreshold ? 0 : 1);
-        if (Negate) {
-            negated_ = -A;
-        }
-        solver_.compute(Negate ? negated_ : A);
-        if (solver_.info() != Eigen::Success) {
+        solver_.compute(A);
+        if (solver_.info() != Eigen::Success || solver_.preconditioner().info() != Eigen::Success) {
             return {0, relativeResidual(A, b, x), false};
         }
-        x = solver_.solveWithGuess(Negate ? DenseVector(-b) : b, x);
+        x = solver_.solveWithGuess(b, x);
         const scalar residual = relativeResidual(A, b, x);
         return {static_cast<int>(solver_.iterations()), residual,
                 solver_.info() == Eigen::Success && x.allFinite()};
     }
 
-    bool needsSymmetricMatrix() const override { return Negate; }
     std::string description() const override { return description_; }
 
 private:
     std::string description_;
-    SparseMatrix negated_;
-    Solver solver_;
+    Eigen::BiCGSTAB<SparseMatrix, Preconditioner> solver_;
 };
 
-template <class Preconditioner>
-using BiCGSTAB = IterativeSolver<Eigen::BiCGSTAB<SparseMatrix, Preconditioner>, false>;
-template <class Preconditioner>
-using ConjugateGradient =
-    IterativeSolver<Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner>, true>;
+// Conjugate gradients (pressure/ConjugateGradient.hpp), for the symmetric matrix only.
+class ConjugateGradientSolver final : public PressureSolver {
+public:
+    ConjugateGradientSolver(const PressureSolverSettings& settings, std::string description,
+                            std::unique_ptr<PCGPreconditioner> preconditioner)
+        : settings_(settings), description_(std::move(description)), preconditioner_(std::move(preconditioner))
+    {
+    }
+
+    SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x) override
+    {
+        if (!preconditioner_->setUp(A)) {
+            return {0, relativeResidual(A, b, x), false};
+        }
+        const SolveResult result = conjugateGradient(A, b, x, *preconditioner_, settings_.tolerance, settings_.maxIter);
+        const scalar residual = relativeResidual(A, b, x);
+        return {result.iterations, residual, result.converged};
+    }
+
+    bool needsSymmetricMatrix() const override { return true; }
+    std::string description() const override { return description_; }
+
+private:
+    PressureSolverSettings settings_;
+    std::string description_;
+    std::unique_ptr<PCGPreconditioner> preconditioner_;
+};
 
 template <class Factorisation, bool Negate> class DirectSolver final : public PressureSolver {
 public:
@@ -103,30 +118,22 @@ const Selector<Constructor::Function>& bicgstabPreconditioners()
     return table;
 }
 
-const Selector<Constructor::Function>& pcgPreconditioners()
-{
-    static const Selector<Constructor::Function> table("PCG preconditioner", {
-        {"none", Constructor::of<ConjugateGradient<Eigen::IdentityPreconditioner>>},
-        {"diagonal", Constructor::of<ConjugateGradient<Eigen::DiagonalPreconditioner<scalar>>>},
-        {"incompleteCholesky", Constructor::of<ConjugateGradient<Eigen::IncompleteCholesky<scalar>>>},
-    });
-    return table;
-}
-
-// A solver: a Krylov method with the preconditioners it takes, or a direct factorisation.
+// A solver: BiCGSTAB with the preconditioners it takes, conjugate gradients (whose
+// preconditioners PCGPreconditioner::New selects), or a direct factorisation.
 struct SolverType {
     const Selector<Constructor::Function>* preconditioners = nullptr;
+    bool conjugateGradient = false;
     Constructor::Function direct = nullptr;
 };
 
 const Selector<SolverType>& solverTypes()
 {
     static const Selector<SolverType> table("pressure solver", {
-        {"BiCGSTAB", {&bicgstabPreconditioners(), nullptr}},
-        {"PCG", {&pcgPreconditioners(), nullptr}},
-        {"UMFPACK", {nullptr, Constructor::of<DirectSolver<Eigen::UmfPackLU<ColumnMatrix>, false>>}},
-        {"KLU", {nullptr, Constructor::of<DirectSolver<Eigen::KLU<ColumnMatrix>, false>>}},
-        {"CHOLMOD", {nullptr, Constructor::of<DirectSolver<Eigen::CholmodSupernodalLLT<ColumnMatrix>, true>>}},
+        {"BiCGSTAB", {&bicgstabPreconditioners(), false, nullptr}},
+        {"PCG", {nullptr, true, nullptr}},
+        {"UMFPACK", {nullptr, false, Constructor::of<DirectSolver<Eigen::UmfPackLU<ColumnMatrix>, false>>}},
+        {"KLU", {nullptr, false, Constructor::of<DirectSolver<Eigen::KLU<ColumnMatrix>, false>>}},
+        {"CHOLMOD", {nullptr, false, Constructor::of<DirectSolver<Eigen::CholmodSupernodalLLT<ColumnMatrix>, true>>}},
     });
     return table;
 }
@@ -135,8 +142,10 @@ const Selector<SolverType>& solverTypes()
 
 PressureSolverSettings PressureSolverSettings::read(const Dictionary& dict)
 {
-    dict.checkKeywords({"solver", "preconditioner", "dropTolerance", "fillFactor", "tolerance",
-                        "maxIter", "maxFailures"});
+    std::vector<std::string> keywords{"solver", "preconditioner", "dropTolerance", "fillFactor", "tolerance",
+                                      "maxIter", "maxFailures"};
+    keywords.insert(keywords.end(), std::begin(boomerAMGKeywords), std::end(boomerAMGKeywords));
+    dict.checkKeywords(keywords);
     PressureSolverSettings s;
     s.dropTolerance = dict.getOrDefault<scalar>("dropTolerance", s.dropTolerance);
     s.fillFactor = dict.getOrDefault<int>("fillFactor", s.fillFactor);
@@ -153,6 +162,7 @@ PressureSolverSettings PressureSolverSettings::read(const Dictionary& dict)
     if (s.maxFailures < 1) {
         throw dict.error("maxFailures", "maxFailures must be at least 1");
     }
+    s.boomerAMG = BoomerAMGSettings::read(dict);
     return s;
 }
 
@@ -160,12 +170,15 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& dict, cons
 {
     const SolverType& type = solverTypes().select(dict, "solver", "BiCGSTAB");
     const std::string solver = dict.getOrDefault<std::string>("solver", "BiCGSTAB");
-    if (!type.preconditioners) {
+    if (type.direct) {
         return type.direct(settings, solver);
     }
     const std::string preconditioner = dict.getOrDefault<std::string>("preconditioner", "diagonal");
-    return type.preconditioners->select(dict, "preconditioner", "diagonal")(settings,
-                                                                             solver + " (" + preconditioner + ")");
+    const std::string description = solver + " (" + preconditioner + ")";
+    if (type.conjugateGradient) {
+        return std::make_unique<ConjugateGradientSolver>(settings, description, PCGPreconditioner::New(dict, settings));
+    }
+    return type.preconditioners->select(dict, "preconditioner", "diagonal")(settings, description);
 }
 
 scalar relativeResidual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x)

@@ -5,13 +5,14 @@
 //       BiCGSTAB  Eigen's stabilised bi-conjugate gradients, for the non-symmetric matrix
 //                 the Neumann walls give; preconditioner none | diagonal | ILUT
 //                 (Eigen's IncompleteLUT, with dropTolerance and fillFactor)
-//       PCG       Eigen's conjugate gradients on -A, only for a symmetric matrix
-//                 (`wallBoundary dummyParticles;`); preconditioner none | diagonal |
-//                 incompleteCholesky. One matrix product an iteration against BiCGSTAB's
-//                 two: on the 7200-particle dam break the diagonal PCG solve takes 0.7 of
-//                 BiCGSTAB's time (benchmarkDamBreak dummyWalls dummyWallsPCG), the
-//                 incomplete Cholesky one 1.4 (its factorisation, every step, costs more
-//                 than the iterations it saves)
+//       PCG       conjugate gradients on -A (pressure/ConjugateGradient.hpp), only for a
+//                 symmetric matrix (`wallBoundary dummyParticles;`); preconditioner none | diagonal |
+//                 incompleteCholesky | BoomerAMG (hypre's algebraic multigrid,
+//                 pressure/BoomerAMG.hpp, with its settings). One matrix product an
+//                 iteration against BiCGSTAB's two: on the 7200-particle dam break the
+//                 diagonal PCG solve takes 0.7 of BiCGSTAB's time (benchmarkDamBreak
+//                 dummyWalls dummyWallsPCG), the incomplete Cholesky one 1.4 (its
+//                 factorisation, every step, costs more than the iterations it saves)
 //       UMFPACK   SuiteSparse's multifrontal LU (direct, any matrix)
 //       KLU       SuiteSparse's sparse LU for circuit-like matrices (direct, any matrix)
 //       CHOLMOD   SuiteSparse's supernodal Cholesky of -A: only for a symmetric matrix,
@@ -23,7 +24,7 @@
 //     pressure
 //     {
 //         solver          BiCGSTAB;   // BiCGSTAB | PCG | UMFPACK | KLU | CHOLMOD
-//         preconditioner  diagonal;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky (PCG)
+//         preconditioner  diagonal;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky, BoomerAMG (PCG)
 //         dropTolerance   1e-4;       // ILUT only
 //         fillFactor      10;         // ILUT only
 //         tolerance       1e-8;
@@ -33,6 +34,7 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Selector.hpp"
+#include "numerics/pressure/BoomerAMG.hpp"
 #include "core/Types.hpp"
 
 #include <Eigen/SparseCore>
@@ -53,6 +55,7 @@ struct PressureSolverSettings {
     scalar tolerance = 1e-8;
     int maxIter = 1000;
     int maxFailures = 10;
+    BoomerAMGSettings boomerAMG;
 
     // Reads and checks the `pressure` dictionary (solver and preconditioner: New()).
     static PressureSolverSettings read(const Dictionary& pressure);

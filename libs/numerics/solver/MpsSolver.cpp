@@ -208,8 +208,7 @@ void MpsSolver::logSetup()
       << " (relaxation " << schemes_.sourceRelaxation << "), compressibility "
       << schemes_.compressibility
       << ", neighbourSearch " << NeighbourSearch::strategies().nameOf(schemes_.neighbourSearch) << "\n";
-    s << "Threads: " << threads_
-      << (std::getenv("OMP_NUM_THREADS") ? " (OMP_NUM_THREADS)\n" : " (set OMP_NUM_THREADS for more)\n");
+    s << "Threads: " << threads_ << "\n";
     const ControlDict& control = runTime_.control();
     if (control.adjustTimeStep) {
         s << "Time step: maxCo " << control.maxCo << " on "

@@ -18,7 +18,7 @@ bool requestedByOption = false;  // -threads was given: later calls keep its cou
 void addThreadsOption(Application& app)
 {
     app.options().add_options()("threads", boost::program_options::value<int>(),
-                                "OpenMP threads (default: OMP_NUM_THREADS, else 1)");
+                                "OpenMP threads (default: OMP_NUM_THREADS, else the cores available)");
 }
 
 int configureThreads(const Arguments& args)
@@ -43,7 +43,7 @@ int configureThreads()
 {
 #ifdef _OPENMP
     if (!requestedByOption && std::getenv("OMP_NUM_THREADS") == nullptr) {
-        omp_set_num_threads(1);
+        omp_set_num_threads(omp_get_num_procs());  // affinity-aware in libgomp
     }
     return omp_get_max_threads();
 #else

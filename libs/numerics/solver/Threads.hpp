@@ -1,12 +1,11 @@
 #pragma once
 // Description
 //     How many OpenMP threads a tool uses: `-threads N` when given, else OMP_NUM_THREADS
-//     when set, else one. Like an OpenFOAM solver, which runs serial unless started in
-//     parallel, the default is one thread: on a machine whose cores are shared with other
-//     work, threads that wait for a descheduled partner at every barrier made the
-//     l0 = 0.005 m dam break 2.7 times slower (970 s against 359 s, the neighbour search 11
-//     times; docs/validation.md). A second thread gains 1.25 to 1.63 times on the
-//     damBreak tutorial (numerics/Parallel.hpp).
+//     when set, else the cores this process may run on (its CPU affinity: all of the
+//     machine's, or what taskset, a container or a batch scheduler gives it), as
+//     DualSPHysics and OpenMP programs do. On a machine whose cores are busy with other
+//     work, ask for fewer: a thread that waits for a descheduled partner at every barrier
+//     once made the l0 = 0.005 m dam break 2.7 times slower (docs/validation.md).
 //
 // Usage
 //     mpsSolve -case damBreak -threads 2          // or: OMP_NUM_THREADS=2 mpsSolve ...
@@ -23,8 +22,8 @@ void addThreadsOption(Application& app);
 // configureThreads(); returns the count in use.
 int configureThreads(const Arguments& args);
 
-// Keeps a count set before by -threads; else OMP_NUM_THREADS when set, else one. Returns
-// the count in use.
+// Keeps a count set before by -threads; else OMP_NUM_THREADS when set, else the cores
+// available. Returns the count in use.
 int configureThreads();
 
 } // namespace mps::numerics

@@ -1,0 +1,226 @@
+#include "numerics/pressure/BoomerAMG.hpp"
+
+#include "core/Selector.hpp"
+
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace mps::numerics {
+
+namespace {
+
+// The sanitizer build's leak check ignores what OpenMPI allocates in MPI_Init and does not
+// free (its plug-ins are unloaded at MPI_Finalize, so their stacks cannot even be named).
+struct IgnoreLeaksOfMpi {
+#if defined(__SANITIZE_ADDRESS__)
+    IgnoreLeaksOfMpi() { __lsan_disable(); }
+    ~IgnoreLeaksOfMpi() { __lsan_enable(); }
+#endif
+};
+
+// MPI and hypre for this process, from the first BoomerAMG to exit. MPI is initialised
+// here only when nothing else has (a later MPI-parallel solver will have).
+class HypreSession {
+public:
+    HypreSession()
+    {
+        [[maybe_unused]] const IgnoreLeaksOfMpi ignore;
+        int initialised = 0;
+        MPI_Initialized(&initialised);
+        if (!initialised) {
+            int provided = 0;
+            MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+            ownsMpi_ = true;
+        }
+        HYPRE_Init();
+    }
+    ~HypreSession()
+    {
+        [[maybe_unused]] const IgnoreLeaksOfMpi ignore;
+        HYPRE_Finalize();
+        if (ownsMpi_) {
+            MPI_Finalize();
+        }
+    }
+    HypreSession(const HypreSession&) = delete;
+    HypreSession& operator=(const HypreSession&) = delete;
+
+private:
+    bool ownsMpi_ = false;
+};
+
+void startHypre()
+{
+    static const HypreSession session;
+}
+
+const Selector<int>& coarsenings()
+{
+    static const Selector<int> table("BoomerAMG coarsening", {
+        {"Falgout", 6},
+        {"PMIS", 8},
+        {"HMIS", 10},
+    });
+    return table;
+}
+
+const Selector<int>& smoothers()
+{
+    static const Selector<int> table("BoomerAMG smoother", {
+        {"GaussSeidel", 6},
+        {"l1GaussSeidel", 8},
+        {"Chebyshev", 16},
+        {"l1Jacobi", 18},
+    });
+    return table;
+}
+
+} // namespace
+
+BoomerAMGSettings BoomerAMGSettings::read(const Dictionary& dict)
+{
+    BoomerAMGSettings s;
+    s.coarsening = coarsenings().select(dict, "coarsening", "PMIS");
+    s.strongThreshold = dict.getOrDefault<scalar>("strongThreshold", s.strongThreshold);
+    if (!(s.strongThreshold > 0 && s.strongThreshold < 1)) {
+        std::ostringstream message;
+        message << "strongThreshold must lie between 0 and 1, not " << s.strongThreshold;
+        throw dict.error("strongThreshold", message.str());
+    }
+    s.aggressiveLevels = dict.getOrDefault<int>("aggressiveLevels", s.aggressiveLevels);
+    if (s.aggressiveLevels < 0) {
+        throw dict.error("aggressiveLevels", "aggressiveLevels must be 0 or more");
+    }
+    s.interpolationElements = dict.getOrDefault<int>("interpolationElements", s.interpolationElements);
+    if (s.interpolationElements < 1) {
+        throw dict.error("interpolationElements", "interpolationElements must be at least 1");
+    }
+    s.smoother = smoothers().select(dict, "smoother", "l1GaussSeidel");
+    s.smootherSweeps = dict.getOrDefault<int>("smootherSweeps", s.smootherSweeps);
+    if (s.smootherSweeps < 1) {
+        throw dict.error("smootherSweeps", "smootherSweeps must be at least 1");
+    }
+    return s;
+}
+
+// One process's matrix, right-hand side and correction in hypre's ParCSR form, and the
+// hierarchy built from the matrix.
+struct BoomerAMGPreconditioner::Hierarchy {
+    HYPRE_IJMatrix matrix = nullptr;
+    HYPRE_IJVector residual = nullptr;
+    HYPRE_IJVector correction = nullptr;
+    HYPRE_Solver amg = nullptr;
+    std::vector<HYPRE_BigInt> rows;
+
+    explicit Hierarchy(const Eigen::SparseMatrix<scalar, Eigen::RowMajor, int>& A, const BoomerAMGSettings& s)
+    {
+        const auto n = static_cast<HYPRE_BigInt>(A.rows());
+        rows.resize(static_cast<std::size_t>(n));
+        std::iota(rows.begin(), rows.end(), HYPRE_BigInt(0));
+        std::vector<HYPRE_Int> sizes(rows.size());
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+        }
+        std::vector<HYPRE_BigInt> columns(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+
+        HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &matrix);
+        HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR);
+        HYPRE_IJMatrixSetRowSizes(matrix, sizes.data());
+        HYPRE_IJMatrixInitialize(matrix);
+        HYPRE_IJMatrixSetValues(matrix, static_cast<HYPRE_Int>(n), sizes.data(), rows.data(), columns.data(),
+                                A.valuePtr());
+        HYPRE_IJMatrixAssemble(matrix);
+        for (HYPRE_IJVector* v : {&residual, &correction}) {
+            HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, v);
+            HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
+            HYPRE_IJVectorInitialize(*v);
+            HYPRE_IJVectorAssemble(*v);
+        }
+
+        HYPRE_BoomerAMGCreate(&amg);
+        HYPRE_BoomerAMGSetPrintLevel(amg, 0);
+        HYPRE_BoomerAMGSetMaxIter(amg, 1);  // a preconditioner: one cycle, no convergence test
+        HYPRE_BoomerAMGSetTol(amg, 0.0);
+        HYPRE_BoomerAMGSetCoarsenType(amg, s.coarsening);
+        HYPRE_BoomerAMGSetStrongThreshold(amg, s.strongThreshold);
+        HYPRE_BoomerAMGSetAggNumLevels(amg, s.aggressiveLevels);
+        HYPRE_BoomerAMGSetInterpType(amg, 6);  // extended+i, the interpolation PMIS and HMIS need
+        HYPRE_BoomerAMGSetPMaxElmts(amg, s.interpolationElements);
+        HYPRE_BoomerAMGSetRelaxType(amg, s.smoother);
+        HYPRE_BoomerAMGSetNumSweeps(amg, s.smootherSweeps);
+    }
+
+    ~Hierarchy()
+    {
+        if (amg) {
+            HYPRE_BoomerAMGDestroy(amg);
+        }
+        for (HYPRE_IJVector v : {residual, correction}) {
+            if (v) {
+                HYPRE_IJVectorDestroy(v);
+            }
+        }
+        if (matrix) {
+            HYPRE_IJMatrixDestroy(matrix);
+        }
+    }
+    Hierarchy(const Hierarchy&) = delete;
+    Hierarchy& operator=(const Hierarchy&) = delete;
+
+    HYPRE_ParCSRMatrix parMatrix() const
+    {
+        void* object = nullptr;
+        HYPRE_IJMatrixGetObject(matrix, &object);
+        return static_cast<HYPRE_ParCSRMatrix>(object);
+    }
+    static HYPRE_ParVector parVector(HYPRE_IJVector v)
+    {
+        void* object = nullptr;
+        HYPRE_IJVectorGetObject(v, &object);
+        return static_cast<HYPRE_ParVector>(object);
+    }
+};
+
+BoomerAMGPreconditioner::BoomerAMGPreconditioner() { startHypre(); }
+
+BoomerAMGPreconditioner::~BoomerAMGPreconditioner() = default;
+
+void BoomerAMGPreconditioner::setUp(const Eigen::SparseMatrix<scalar, Eigen::RowMajor, int>& A)
+{
+    hierarchy_.reset();
+    if (A.rows() == 0) {
+        ready_ = true;
+        return;
+    }
+    hierarchy_ = std::make_unique<Hierarchy>(A, settings_);
+    const Hierarchy& h = *hierarchy_;
+    HYPRE_ClearAllErrors();
+    HYPRE_BoomerAMGSetup(h.amg, h.parMatrix(), Hierarchy::parVector(h.residual), Hierarchy::parVector(h.correction));
+    ready_ = HYPRE_GetError() == 0;
+}
+
+void BoomerAMGPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+{
+    if (!hierarchy_) {
+        return;
+    }
+    const Hierarchy& h = *hierarchy_;
+    const auto n = static_cast<HYPRE_Int>(h.rows.size());
+    HYPRE_IJVectorSetValues(h.residual, n, h.rows.data(), r.data());
+    z.setZero();
+    HYPRE_IJVectorSetValues(h.correction, n, h.rows.data(), z.data());
+    HYPRE_BoomerAMGSolve(h.amg, h.parMatrix(), Hierarchy::parVector(h.residual), Hierarchy::parVector(h.correction));
+    HYPRE_IJVectorGetValues(h.correction, n, h.rows.data(), z.data());
+}
+
+} // namespace mps::numerics

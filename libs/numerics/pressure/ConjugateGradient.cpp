@@ -1,0 +1,203 @@
+#include "numerics/pressure/ConjugateGradient.hpp"
+
+#include "numerics/Parallel.hpp"
+#include "numerics/pressure/BoomerAMG.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include <cmath>
+
+namespace mps::numerics {
+
+namespace {
+
+using Index = std::ptrdiff_t;
+
+// (A v)_i, row i of a compressed row-major matrix.
+inline scalar rowProduct(const SparseMatrix& A, Index i, const DenseVector& v)
+{
+    const int* columns = A.innerIndexPtr();
+    const scalar* values = A.valuePtr();
+    scalar sum = 0;
+    for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+        sum += values[k] * v[columns[k]];
+    }
+    return sum;
+}
+
+class NoPreconditioner final : public PCGPreconditioner {
+public:
+    NoPreconditioner(const PressureSolverSettings&) {}
+    bool setUp(const SparseMatrix& A) override
+    {
+        ones_ = DenseVector::Ones(A.rows());
+        return true;
+    }
+    void apply(const DenseVector& r, DenseVector& z) const override { z = r; }
+    const DenseVector* inverseDiagonal() const override { return &ones_; }
+
+private:
+    DenseVector ones_;
+};
+
+class DiagonalPreconditioner final : public PCGPreconditioner {
+public:
+    DiagonalPreconditioner(const PressureSolverSettings&) {}
+    bool setUp(const SparseMatrix& A) override
+    {
+        inverse_.resize(A.rows());
+        bool positive = true;
+#pragma omp parallel for schedule(static) reduction(&& : positive) if (A.rows() > parallelThreshold)
+        for (Index i = 0; i < A.rows(); ++i) {
+            scalar diagonal = 0;
+            for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+                diagonal += A.innerIndexPtr()[k] == i ? -A.valuePtr()[k] : 0;
+            }
+            positive = positive && diagonal > 0;
+            inverse_[i] = 1 / diagonal;
+        }
+        return positive;
+    }
+    void apply(const DenseVector& r, DenseVector& z) const override { z = inverse_.cwiseProduct(r); }
+    const DenseVector* inverseDiagonal() const override { return &inverse_; }
+
+private:
+    DenseVector inverse_;
+};
+
+// A preconditioner with Eigen's interface (compute, solve, info), built from M = -A.
+template <class Factorisation> class FactorisedPreconditioner final : public PCGPreconditioner {
+public:
+    FactorisedPreconditioner(const PressureSolverSettings& settings)
+    {
+        if constexpr (std::is_same_v<Factorisation, BoomerAMGPreconditioner>) {
+            factorisation_.configure(settings.boomerAMG);
+        }
+    }
+    bool setUp(const SparseMatrix& A) override
+    {
+        negated_ = -A;
+        factorisation_.compute(negated_);
+        return factorisation_.info() == Eigen::Success;
+    }
+    void apply(const DenseVector& r, DenseVector& z) const override { z = factorisation_.solve(r); }
+
+private:
+    SparseMatrix negated_;
+    Factorisation factorisation_;
+};
+
+using Constructor = Factory<PCGPreconditioner, const PressureSolverSettings&>;
+
+const Selector<Constructor::Function>& preconditioners()
+{
+    static const Selector<Constructor::Function> table("PCG preconditioner", {
+        {"none", Constructor::of<NoPreconditioner>},
+        {"diagonal", Constructor::of<DiagonalPreconditioner>},
+        {"incompleteCholesky", Constructor::of<FactorisedPreconditioner<Eigen::IncompleteCholesky<scalar>>>},
+        {"BoomerAMG", Constructor::of<FactorisedPreconditioner<BoomerAMGPreconditioner>>},
+    });
+    return table;
+}
+
+} // namespace
+
+std::unique_ptr<PCGPreconditioner> PCGPreconditioner::New(const Dictionary& pressure,
+                                                          const PressureSolverSettings& settings)
+{
+    return preconditioners().select(pressure, "preconditioner", "diagonal")(settings);
+}
+
+SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, DenseVector& x,
+                              const PCGPreconditioner& preconditioner, scalar tolerance, int maxIter)
+{
+    const Index n = A.rows();
+    const bool parallel = n > parallelThreshold;
+    const DenseVector* inverseDiagonal = preconditioner.inverseDiagonal();
+    // On M = -A and c = -b: r = c - M x = A x - b.
+    DenseVector r(n), z(n), p(n), q(n);
+    scalar bb = 0;
+    scalar rr = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bb, rr) if (parallel)
+    for (Index i = 0; i < n; ++i) {
+        r[i] = rowProduct(A, i, x) - b[i];
+        bb += b[i] * b[i];
+        rr += r[i] * r[i];
+    }
+    if (bb == 0) {
+        x.setZero();
+        return {0, 0, true};
+    }
+    const scalar threshold = tolerance * tolerance * bb;
+    // z = P^-1 r and r.z, for a preconditioner that is not a diagonal (which the loops fuse).
+    const auto precondition = [&] {
+        preconditioner.apply(r, z);
+        scalar rz = 0;
+#pragma omp parallel for schedule(static) reduction(+ : rz) if (parallel)
+        for (Index i = 0; i < n; ++i) {
+            rz += r[i] * z[i];
+        }
+        return rz;
+    };
+
+    int iterations = 0;
+    scalar rz = 0;
+    if (rr > threshold) {
+        if (inverseDiagonal) {
+            z = inverseDiagonal->cwiseProduct(r);
+            rz = r.dot(z);
+        } else {
+            rz = precondition();
+        }
+        p = z;
+    }
+    while (rr > threshold && iterations < maxIter) {
+        scalar pq = 0;
+#pragma omp parallel for schedule(static) reduction(+ : pq) if (parallel)
+        for (Index i = 0; i < n; ++i) {
+            q[i] = -rowProduct(A, i, p);
+            pq += p[i] * q[i];
+        }
+        if (!(pq > 0)) {
+            break;  // not positive definite, or not finite
+        }
+        const scalar alpha = rz / pq;
+        const scalar previous = rz;
+        rr = 0;
+        rz = 0;
+        if (inverseDiagonal) {
+            const DenseVector& d = *inverseDiagonal;
+#pragma omp parallel for schedule(static) reduction(+ : rr, rz) if (parallel)
+            for (Index i = 0; i < n; ++i) {
+                x[i] += alpha * p[i];
+                r[i] -= alpha * q[i];
+                z[i] = d[i] * r[i];
+                rr += r[i] * r[i];
+                rz += r[i] * z[i];
+            }
+        } else {
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (parallel)
+            for (Index i = 0; i < n; ++i) {
+                x[i] += alpha * p[i];
+                r[i] -= alpha * q[i];
+                rr += r[i] * r[i];
+            }
+        }
+        ++iterations;
+        if (!(rr > threshold)) {
+            break;
+        }
+        if (!inverseDiagonal) {
+            rz = precondition();
+        }
+        const scalar beta = rz / previous;
+#pragma omp parallel for schedule(static) if (parallel)
+        for (Index i = 0; i < n; ++i) {
+            p[i] = z[i] + beta * p[i];
+        }
+    }
+    const scalar residual = std::sqrt(rr / bb);
+    return {iterations, residual, residual <= tolerance && x.allFinite()};
+}
+
+} // namespace mps::numerics
