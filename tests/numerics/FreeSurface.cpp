@@ -84,14 +84,14 @@ TEST_CASE("the covered circle is uncovered by a neighbour farther than the cover
 
 namespace {
 
-// The covered-circle test point by point, as the paper states it: particle i is interior
-// when each of the `points` circle points lies within the cover radius of a neighbour.
+// The covered-circle (sphere) test point by point, as the paper states it: particle i is
+// interior when each of the circle's points (`directions`, unit vectors) lies within the
+// cover radius of a neighbour.
 bool uncoveredPointByPoint(std::size_t i, const std::vector<Vector>& x, const NeighbourList& list,
-                           scalar radius, scalar cover, int points)
+                           scalar radius, scalar cover, const std::vector<Vector>& directions)
 {
-    for (int m = 0; m < points; ++m) {
-        const scalar angle = 2 * 3.14159265358979323846 * m / points;
-        const Vector point = x[i] + radius * Vector(std::cos(angle), std::sin(angle), 0);
+    for (const Vector& u : directions) {
+        const Vector point = x[i] + radius * u;
         bool covered = false;
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1] && !covered; ++k) {
             covered = (x[list.indices[k]] - point).norm() <= cover;
@@ -103,46 +103,64 @@ bool uncoveredPointByPoint(std::size_t i, const std::vector<Vector>& x, const Ne
     return false;
 }
 
+std::vector<Vector> circlePoints(int points)
+{
+    std::vector<Vector> u;
+    for (int m = 0; m < points; ++m) {
+        const scalar angle = 2 * 3.14159265358979323846 * m / points;
+        u.emplace_back(std::cos(angle), std::sin(angle), 0);
+    }
+    return u;
+}
+
+// A lattice (square or cubic) with a tenth of its particles removed and the rest moved by up
+// to `disorder` l0, so that many particles are near the threshold: the covered test flags
+// exactly the particles the point-by-point test does, and some but not all of them.
+void checkAgainstPointByPoint(int dimension, int points, scalar disorder)
+{
+    const scalar l0 = 0.01;
+    const KernelConstants kernel = KernelConstants::make(dimension, l0, {2.1, 2.1, dimension == 2 ? 4.0 : 2.1});
+    const auto lattice = dimension == 2 ? test::squareLattice(16, 16, l0) : test::cubicLattice(9, l0);
+    std::uint32_t state = (dimension == 2 ? 12345u : 777u) + static_cast<std::uint32_t>(points);
+    auto random = [&] { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0 - 0.5; };
+    std::vector<Vector> kept;
+    for (const Vector& p : lattice) {
+        if (random() > 0.4) {
+            continue;
+        }
+        kept.push_back(p + disorder * l0 * Vector(random(), random(), dimension == 2 ? 0.0 : random()));
+    }
+    const NeighbourList list = test::bruteForceNeighbours(kept, kernel.maxRadius());
+    FreeSurfaceSettings settings;
+    settings.scheme = FreeSurfaceScheme::coveredCircle;
+    settings.points = points;
+    std::vector<scalar> n(kept.size(), kernel.n0);
+    const auto all = test::allOf(kept.size());
+    std::vector<std::uint8_t> flags(kept.size());
+    detectFreeSurface(settings, kernel, list, kept, n, all, all, flags);
+    const std::vector<Vector> directions = dimension == 2 ? circlePoints(points) : coveredSpherePoints(points);
+    std::size_t disagreements = 0;
+    std::size_t surface = 0;
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        const bool expected = uncoveredPointByPoint(i, kept, list, settings.circleRadius * l0,
+                                                    defaultCoverRadius(dimension) * l0, directions);
+        disagreements += bool(flags[i]) != expected;
+        surface += expected;
+    }
+    INFO(dimension << "D, " << points << " points, disorder " << disorder << ": " << surface << " of "
+                   << kept.size() << " on the surface");
+    CHECK(surface > 0);
+    CHECK(surface < kept.size());
+    CHECK(disagreements == 0);
+}
+
 } // namespace
 
 TEST_CASE("the covered circle marks arcs exactly as the point-by-point test", "[freeSurface]")
 {
-    const scalar l0 = 0.01;
-    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
     for (const int points : {360, 64, 100}) {
         for (const scalar disorder : {0.1, 0.3, 0.5}) {
-            // A perturbed block with holes, so that many particles are near the threshold.
-            auto x = test::squareLattice(16, 16, l0);
-            std::uint32_t state = 12345u + static_cast<std::uint32_t>(points);
-            auto random = [&] { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0 - 0.5; };
-            std::vector<Vector> kept;
-            for (auto& p : x) {
-                if (random() > 0.4) {
-                    continue;  // a tenth of the particles removed
-                }
-                kept.push_back(p + disorder * l0 * Vector(random(), random(), 0));
-            }
-            const NeighbourList list = test::bruteForceNeighbours(kept, kernel.maxRadius());
-            FreeSurfaceSettings settings;
-            settings.scheme = FreeSurfaceScheme::coveredCircle;
-            settings.points = points;
-            std::vector<scalar> n(kept.size(), kernel.n0);
-            const auto all = test::allOf(kept.size());
-            std::vector<std::uint8_t> flags(kept.size());
-            detectFreeSurface(settings, kernel, list, kept, n, all, all, flags);
-            std::size_t disagreements = 0;
-            std::size_t surface = 0;
-            for (std::size_t i = 0; i < kept.size(); ++i) {
-                const bool expected = uncoveredPointByPoint(i, kept, list, settings.circleRadius * l0,
-                                                            settings.coverRadius * l0, points);
-                disagreements += bool(flags[i]) != expected;
-                surface += expected;
-            }
-            INFO(points << " points, disorder " << disorder << ": " << surface << " of "
-                        << kept.size() << " on the surface");
-            CHECK(surface > 0);
-            CHECK(surface < kept.size());
-            CHECK(disagreements == 0);
+            checkAgainstPointByPoint(2, points, disorder);
         }
     }
 }
@@ -174,4 +192,66 @@ TEST_CASE("the neighbour count keeps a well-surrounded particle with a low n off
     settings.neighbourRadius = 4.5;
     CHECK_THROWS_WITH(detectFreeSurface(settings, kernel, list, x, n, all, all, flags),
                       Catch::Contains("neighbourRadius must not exceed the largest support radius"));
+}
+
+TEST_CASE("in 3D both tests flag exactly the outer layer of a cube", "[freeSurface][3D]")
+{
+    constexpr int side = 8;
+    const scalar l0 = 0.01;
+    const std::vector<Vector> x = test::cubicLattice(side, l0);
+    const KernelConstants kernel = KernelConstants::make(3, l0, {2.1, 2.1, 2.1});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    std::vector<scalar> n(x.size());
+    numberDensity(list, kernel.reNumberDensity, all, n);
+
+    for (const FreeSurfaceScheme scheme : {FreeSurfaceScheme::numberDensity, FreeSurfaceScheme::coveredCircle}) {
+        FreeSurfaceSettings settings;
+        settings.scheme = scheme;
+        std::vector<std::uint8_t> flags(x.size());
+        const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, flags);
+        INFO("scheme " << freeSurfaceSchemes().nameOf(scheme));
+        CHECK(count == std::size_t(side * side * side - (side - 2) * (side - 2) * (side - 2)));
+        std::size_t wrong = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const auto onFace = [&](scalar coordinate) {
+                return coordinate < 0.5 * l0 || coordinate > (side - 1.5) * l0;
+            };
+            wrong += bool(flags[i]) != (onFace(x[i].x()) || onFace(x[i].y()) || onFace(x[i].z()));
+        }
+        CHECK(wrong == 0);
+    }
+}
+
+TEST_CASE("the covered sphere's points are spread evenly over the unit sphere", "[freeSurface][3D]")
+{
+    for (const int points : {100, 360, 1000}) {
+        const std::vector<Vector> u = coveredSpherePoints(points);
+        REQUIRE(u.size() == std::size_t(points));
+        // Even spread: every point has a nearest neighbour at about the spacing sqrt(4 pi / N)
+        // (the Fibonacci lattice's nearest distances lie within a factor of two of it), and
+        // the points' mean is the centre.
+        const scalar spacing = std::sqrt(4 * 3.14159265358979 / points);
+        Vector mean = Vector::Zero();
+        for (std::size_t a = 0; a < u.size(); ++a) {
+            CHECK(u[a].norm() == Approx(1).epsilon(1e-12));
+            scalar nearest = 10;
+            for (std::size_t b = 0; b < u.size(); ++b) {
+                nearest = b == a ? nearest : std::min(nearest, (u[a] - u[b]).norm());
+            }
+            CHECK(nearest > 0.5 * spacing);
+            CHECK(nearest < 1.5 * spacing);
+            mean += u[a];
+        }
+        CHECK(mean.norm() / points < 1e-3);
+    }
+}
+
+TEST_CASE("the covered sphere marks caps exactly as the point-by-point test", "[freeSurface][3D]")
+{
+    for (const int points : {360, 64}) {
+        for (const scalar disorder : {0.1, 0.3, 0.5}) {
+            checkAgainstPointByPoint(3, points, disorder);
+        }
+    }
 }

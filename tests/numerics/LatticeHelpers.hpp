@@ -42,6 +42,20 @@ inline std::vector<Vector> squareLattice(int columns, int rows, scalar l0)
     return x;
 }
 
+// side^3 points of a cubic lattice of spacing l0, x fastest, then y, then z.
+inline std::vector<Vector> cubicLattice(int side, scalar l0)
+{
+    std::vector<Vector> x;
+    for (int c = 0; c < side; ++c) {
+        for (int b = 0; b < side; ++b) {
+            for (int a = 0; a < side; ++a) {
+                x.emplace_back(a * l0, b * l0, c * l0);
+            }
+        }
+    }
+    return x;
+}
+
 inline std::vector<std::uint8_t> allOf(std::size_t n) { return std::vector<std::uint8_t>(n, 1); }
 
 // The corner of a tank at spacing l0: a floor and a left wall of one wall layer (type 1)

@@ -1,6 +1,7 @@
 """The tutorials run to completion on copies with a shorter end time and a coarser l0, each
-showing its key physics: hydrostatic pressure, the impact at P1, a surge front that only
-advances, and sloshing at the forcing period. The runs go to a temporary folder."""
+showing its key physics: hydrostatic pressure (in 2D and 3D), the impact at P1, a surge
+front that only advances, and sloshing at the forcing period. The runs go to a temporary
+folder."""
 
 import math
 import os
@@ -39,6 +40,19 @@ class Tutorials(unittest.TestCase):
         self.assertLess(abs(m["bedError"]), 0.05)
         for error in m["probeErrors"]:
             self.assertLess(abs(error), 0.05)
+        self.assertLess(m["speedRms"], 0.02 * m["speedScale"])
+
+    def test_hydrostatic3D_pressure_and_rest(self):
+        # 3D: 10 x 10 x 10 fluid particles at l0 = 0.02 for 0.3 s. The surface particles,
+        # the top layer's centres l0/2 below the water's top, carry p = 0, so the pressure
+        # is rho g (H - l0/2 - y): the bed and the probes sit l0 / (2 H) below rho g (H - y),
+        # within 0.5 % of rho g H; the water stays at rest within 2 % of sqrt(g H).
+        folder = variants.run("hydrostatic3D", l0=0.02, end_time=0.3)
+        m = caseMetrics.hydrostatic(folder, caseMetrics.HYDROSTATIC3D_DEPTH)
+        surfaceOffset = 0.02 / 2 / caseMetrics.HYDROSTATIC3D_DEPTH
+        self.assertLess(abs(m["bedError"] + surfaceOffset), 0.005)
+        for error in m["probeErrors"]:
+            self.assertLess(abs(error + surfaceOffset), 0.005)
         self.assertLess(m["speedRms"], 0.02 * m["speedScale"])
 
     def test_dam_break_impact_at_P1(self):

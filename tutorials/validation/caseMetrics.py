@@ -48,6 +48,7 @@ LOST_LIMIT = 0.05          # a run that loses more of its fluid particles is uns
 
 MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
 HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
+HYDROSTATIC3D_DEPTH = 0.2  # m, of tutorials/hydrostatic3D
 HYDROSTATIC_RHO = 1000.0
 SLOSHING_SMOOTHING = 0.1  # s, against the wave gauges' one-particle jitter; the period is 1.3 s
 # s, the wall pressure's low-pass (as the dam break's, 17 ms there): longer than single-step
@@ -134,16 +135,17 @@ def martinMoyce(folder):
             "finalT": T[-1], "finalZ": Z[-1]}
 
 
-def hydrostatic(folder):
+def hydrostatic(folder, depth=HYDROSTATIC_DEPTH):
+    """Still water `depth` deep (tutorials/hydrostatic, or hydrostatic3D with its depth)."""
     l0 = case_l0(folder)
     t_bed, (bed,) = readers.sampler_series(folder, "bed", "p")
     end = t_bed[-1]
-    scale = HYDROSTATIC_RHO * G * HYDROSTATIC_DEPTH
-    expected_bed = HYDROSTATIC_RHO * G * (HYDROSTATIC_DEPTH - l0 / 2)
+    scale = HYDROSTATIC_RHO * G * depth
+    expected_bed = HYDROSTATIC_RHO * G * (depth - l0 / 2)
     bed_mean = metrics.time_average(t_bed, bed, end / 2, end)
     t, pressures = readers.sampler_series(folder, "pressure", "p")
     heights = [y for _x, y, _z in readers.probe_locations(folder, "pressure", "p")]
-    probe_errors = [(metrics.time_average(t, p, end / 2, end) - HYDROSTATIC_RHO * G * (HYDROSTATIC_DEPTH - y))
+    probe_errors = [(metrics.time_average(t, p, end / 2, end) - HYDROSTATIC_RHO * G * (depth - y))
                     / scale for p, y in zip(pressures, heights)]
     t_u, velocities = readers.sampler_series(folder, "pressure", "U")
     speeds = [math.sqrt(ux * ux + uy * uy + uz * uz)
@@ -154,7 +156,7 @@ def hydrostatic(folder):
             "bedHistory": (t_bed, [p / scale for p in bed]),
             "probeErrors": probe_errors,
             "speedRms": math.sqrt(sum(s * s for s in speeds) / len(speeds)),
-            "speedScale": math.sqrt(G * HYDROSTATIC_DEPTH)}
+            "speedScale": math.sqrt(G * depth)}
 
 
 def sloshing_mode(folder):

@@ -23,16 +23,18 @@ const Selector<FreeSurfaceScheme>& freeSurfaceSchemes()
 
 namespace {
 
-// The circle's points as bits, 64 to a word: a neighbour's arc sets a run of bits a few
-// word operations at a time instead of point by point.
-class CirclePoints {
+// The circle's (or sphere's) points as bits, 64 to a word: a neighbour's arc sets a run of
+// bits a few word operations at a time instead of point by point.
+class CoveredPoints {
 public:
-    explicit CirclePoints(int points)
+    explicit CoveredPoints(int points)
         : points_(points), words_(static_cast<std::size_t>((points + 63) / 64))
     {
     }
 
     void clear() { std::fill(words_.begin(), words_.end(), 0); }
+
+    void set(long point) { words_[static_cast<std::size_t>(point / 64)] |= std::uint64_t{1} << (point % 64); }
 
     // Sets points first..last (indices taken modulo the point count; last >= first).
     void setArc(long first, long last)
@@ -83,11 +85,14 @@ private:
     std::vector<std::uint64_t> words_;
 };
 
-bool circleUncovered(std::size_t i, const NeighbourList& list, std::span<const Vector> positions,
-                     Mask coverMask, scalar radius, scalar cover, int points, CirclePoints& covered)
+// True when a point of particle i's circle (sphere) is left uncovered. A neighbour at
+// distance d covers the points within the angle alpha of its direction, cos(alpha) =
+// (R^2 + d^2 - rc^2) / (2 R d); cover(j, d, cosAlpha) sets those points in `covered`.
+template <class Cover>
+bool uncovered(std::size_t i, const NeighbourList& list, Mask coverMask, scalar radius, scalar coverRadius,
+               CoveredPoints& covered, Cover cover)
 {
-    const scalar reach = radius + cover;
-    const scalar spacing = 2 * std::numbers::pi / points;
+    const scalar reach = radius + coverRadius;
     covered.clear();
     for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
         const auto j = list.indices[k];
@@ -95,27 +100,51 @@ bool circleUncovered(std::size_t i, const NeighbourList& list, std::span<const V
         if (d >= reach || !coverMask[j]) {
             continue;
         }
-        const scalar cosAlpha = (radius * radius + d * d - cover * cover) / (2 * radius * d);
+        const scalar cosAlpha = (radius * radius + d * d - coverRadius * coverRadius) / (2 * radius * d);
         if (cosAlpha <= -1) {
-            return false;  // the neighbour covers the whole circle
+            return false;  // the neighbour covers every point
         }
         if (cosAlpha >= 1) {
             continue;
         }
-        const scalar alpha = std::acos(cosAlpha);
-        const Vector delta = positions[j] - positions[i];
-        const scalar phi = std::atan2(delta.y(), delta.x());
-        const auto first = static_cast<long>(std::ceil((phi - alpha) / spacing));
-        const auto last = static_cast<long>(std::floor((phi + alpha) / spacing));
-        if (last < first) {
-            continue;  // an arc between two points
-        }
-        covered.setArc(first, last);
+        cover(j, d, cosAlpha);
         if (covered.all()) {
             return false;
         }
     }
     return true;
+}
+
+// 2D: the arc |theta - phi| <= alpha around the neighbour's direction phi.
+bool circleUncovered(std::size_t i, const NeighbourList& list, std::span<const Vector> positions,
+                     Mask coverMask, scalar radius, scalar coverRadius, int points, CoveredPoints& covered)
+{
+    const scalar spacing = 2 * std::numbers::pi / points;
+    return uncovered(i, list, coverMask, radius, coverRadius, covered, [&](std::uint32_t j, scalar, scalar cosAlpha) {
+        const scalar alpha = std::acos(cosAlpha);
+        const Vector delta = positions[j] - positions[i];
+        const scalar phi = std::atan2(delta.y(), delta.x());
+        const auto first = static_cast<long>(std::ceil((phi - alpha) / spacing));
+        const auto last = static_cast<long>(std::floor((phi + alpha) / spacing));
+        if (last >= first) {  // else an arc between two points
+            covered.setArc(first, last);
+        }
+    });
+}
+
+// 3D: the cap u.e >= cos(alpha) around the neighbour's direction e.
+bool sphereUncovered(std::size_t i, const NeighbourList& list, std::span<const Vector> positions,
+                     Mask coverMask, scalar radius, scalar coverRadius, std::span<const Vector> points,
+                     CoveredPoints& covered)
+{
+    return uncovered(i, list, coverMask, radius, coverRadius, covered, [&](std::uint32_t j, scalar d, scalar cosAlpha) {
+        const Vector direction = (positions[j] - positions[i]) / d;
+        for (std::size_t m = 0; m < points.size(); ++m) {
+            if (points[m].dot(direction) >= cosAlpha) {
+                covered.set(static_cast<long>(m));
+            }
+        }
+    });
 }
 
 } // namespace
@@ -168,24 +197,28 @@ std::size_t detectByScheme(const FreeSurfaceSettings& settings, const KernelCons
         }
         return surface;
     }
-    if (kernel.dimension != 2) {
-        throw Error("the coveredCircle free-surface test is two-dimensional; use "
-                    "'freeSurface numberDensity;' in system/mpsSchemes for a 3D case");
-    }
-    if ((settings.circleRadius + settings.coverRadius) * kernel.l0 > kernel.maxRadius()) {
+    const scalar coverRadius =
+        settings.coverRadius > 0 ? settings.coverRadius : defaultCoverRadius(kernel.dimension);
+    if ((settings.circleRadius + coverRadius) * kernel.l0 > kernel.maxRadius()) {
         throw Error("freeSurfaceCoeffs: circleRadius + coverRadius must not exceed the largest "
                     "support radius (the neighbour list's reach)");
     }
     const scalar radius = settings.circleRadius * kernel.l0;
-    const scalar cover = settings.coverRadius * kernel.l0;
+    const scalar cover = coverRadius * kernel.l0;
+    const std::vector<Vector> spherePoints =
+        kernel.dimension == 3 ? coveredSpherePoints(settings.points) : std::vector<Vector>{};
 #pragma omp parallel reduction(+ : surface) if (count > parallelThreshold)
     {
-        CirclePoints covered(settings.points);
+        CoveredPoints covered(settings.points);
 #pragma omp for schedule(dynamic, 256)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
-            flags[i] = candidates[i] && circleUncovered(static_cast<std::size_t>(i), list, positions,
-                                                        coverMask, radius, cover,
-                                                        settings.points, covered);
+            const auto particle = static_cast<std::size_t>(i);
+            flags[i] = candidates[i] &&
+                       (spherePoints.empty()
+                            ? circleUncovered(particle, list, positions, coverMask, radius, cover, settings.points,
+                                              covered)
+                            : sphereUncovered(particle, list, positions, coverMask, radius, cover, spherePoints,
+                                              covered));
             surface += flags[i];
         }
     }
@@ -193,6 +226,22 @@ std::size_t detectByScheme(const FreeSurfaceSettings& settings, const KernelCons
 }
 
 } // namespace
+
+scalar defaultCoverRadius(int dimension) { return dimension == 3 ? 0.9 : 0.75; }
+
+std::vector<Vector> coveredSpherePoints(int points)
+{
+    // The Fibonacci lattice: equal-area bands in z, successive points a golden angle apart.
+    const scalar goldenAngle = std::numbers::pi * (3 - std::sqrt(scalar(5)));
+    std::vector<Vector> result;
+    result.reserve(static_cast<std::size_t>(points));
+    for (int k = 0; k < points; ++k) {
+        const scalar z = 1 - (2 * k + 1) / scalar(points);
+        const scalar r = std::sqrt(1 - z * z);
+        result.emplace_back(r * std::cos(k * goldenAngle), r * std::sin(k * goldenAngle), z);
+    }
+    return result;
+}
 
 std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
                               const NeighbourList& list, std::span<const Vector> positions,

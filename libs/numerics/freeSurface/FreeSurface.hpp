@@ -8,8 +8,9 @@
 //     A neighbour at distance d and direction phi covers the arc |theta - phi| <= alpha with
 //     cos(alpha) = (R^2 + d^2 - rc^2) / (2 R d) (law of cosines), so each neighbour marks a
 //     range of points instead of being tested against all of them; the result is that of
-//     the point-by-point test. The circle is a 2D construction: 3D cases must use
-//     numberDensity.
+//     the point-by-point test. In 3D the circle becomes a sphere of radius R sampled at
+//     `points` points of a Fibonacci lattice (coveredSpherePoints), and a neighbour covers
+//     the cap u.e >= cos(alpha) around its direction e, with the same alpha and cover rule.
 //
 //     `neighbours` (a fraction, off by default) adds a neighbour count to either test, as
 //     PolyMPS does: a particle with at least `neighbours` N0 neighbours within
@@ -20,7 +21,7 @@
 //
 // Usage (system/mpsSchemes)
 //     freeSurface        coveredCircle;    // numberDensity | coveredCircle
-//     freeSurfaceCoeffs  { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;
+//     freeSurfaceCoeffs  { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;   // 0.9 in 3D
 //                          neighbours 0.85; neighbourRadius 3.1; }   // the last two optional
 
 #include "core/Selector.hpp"
@@ -30,6 +31,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace mps::numerics {
 
@@ -40,11 +42,19 @@ struct FreeSurfaceSettings {
     FreeSurfaceScheme scheme = FreeSurfaceScheme::coveredCircle;
     scalar beta = 0.97;
     scalar circleRadius = 1.0;  // in l0
-    scalar coverRadius = 0.75;  // in l0
+    scalar coverRadius = 0;     // in l0; 0: the dimension's (defaultCoverRadius)
     int points = 360;
     scalar neighbours = 0;       // fraction of a full neighbourhood; 0: no count rule
     scalar neighbourRadius = 0;  // in l0; 0: the number-density radius
 };
+
+// The cover radius in l0 unless one is given: 0.75 in 2D (the paper's), 0.9 in 3D, where on
+// a perfect cubic lattice the sphere of radius 1 l0 has points 0.765 l0 from every
+// neighbour (in 2D the worst point is 0.52 l0 from one).
+scalar defaultCoverRadius(int dimension);
+
+// `points` nearly evenly spread unit vectors: the 3D test's points on its sphere.
+std::vector<Vector> coveredSpherePoints(int points);
 
 // Sets flags[i] = 1 for each candidate particle found on the free surface, 0 otherwise.
 // `n` is the number density (numberDensity test); `coverMask` the particles that may cover

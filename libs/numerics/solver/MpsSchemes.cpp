@@ -54,7 +54,9 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
                                             std::to_string(s.freeSurface.beta));
         }
         s.freeSurface.circleRadius = positive(*coeffs, "circleRadius", s.freeSurface.circleRadius);
-        s.freeSurface.coverRadius = positive(*coeffs, "coverRadius", s.freeSurface.coverRadius);
+        if (coeffs->found("coverRadius")) {
+            s.freeSurface.coverRadius = positive(*coeffs, "coverRadius", s.freeSurface.coverRadius);
+        }
         s.freeSurface.points = coeffs->getOrDefault<int>("points", s.freeSurface.points);
         if (s.freeSurface.points < 8) {
             throw coeffs->error("points", "the covered circle needs at least 8 points, not " +

@@ -26,7 +26,9 @@
 //     point lies farther than coverRadius from every neighbour. circleRadius = 1 l0 and
 //     coverRadius = 0.75 l0: on a perfect lattice the worst interior point is 0.518 l0 from
 //     a neighbour (margin for disorder), and the point above a top-row particle is at
-//     least 1 l0 from any particle of its own row (clearly uncovered).
+//     least 1 l0 from any particle of its own row (clearly uncovered). In 3D the circle is
+//     a sphere (numerics/freeSurface/FreeSurface.hpp) and coverRadius 0.9 l0 by default:
+//     on a cubic lattice the sphere's worst point is 0.765 l0 from every neighbour.
 //
 //     wallBoundary: `neumann` (default, the paper's) gives the single wall layer the
 //     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
