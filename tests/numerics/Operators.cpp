@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 using namespace mps;
 using namespace mps::numerics;
@@ -24,6 +25,20 @@ struct Block {
 };
 
 constexpr scalar rhoG = 9810;
+
+// 5 + slope.x and |x|^2 at the points: a field the gradient must get exactly, and one whose
+// Laplacian is 2 d.
+std::pair<std::vector<scalar>, std::vector<scalar>> linearAndQuadratic(const std::vector<Vector>& x,
+                                                                       const Vector& slope)
+{
+    std::vector<scalar> linear(x.size());
+    std::vector<scalar> quadratic(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        linear[i] = 5.0 + slope.dot(x[i]);
+        quadratic[i] = x[i].squaredNorm();
+    }
+    return {linear, quadratic};
+}
 
 // Hydrostatic pressure rho g (y_top - y), zero on the block's top row.
 std::vector<scalar> hydrostaticPressure(const std::vector<Vector>& x)
@@ -52,6 +67,62 @@ TEST_CASE("n0 and lambda of the 2D lattice match the published values", "[kernel
     }
 }
 
+TEST_CASE("n0 and lambda of the 3D lattice are the sums over the particles of a cube", "[kernel][3D]")
+{
+    // The constants come from integer lattice offsets; here they are summed again over the
+    // neighbours of a real particle, the centre of an 11^3 cube (5 l0 from every face), with
+    // the weight written out: w = re / r - 1. Neighbours are strictly inside re (the points at
+    // exactly 4 l0 carry w = 0; rounding must not count them).
+    const scalar l0 = 0.01;
+    const std::vector<Vector> x = test::cubicLattice(11, l0);
+    const std::size_t centre = (5 * 11 + 5) * 11 + 5;
+    for (const scalar radius : {2.1, 3.1, 4.0}) {
+        const KernelConstants k = KernelConstants::make(3, l0, {radius, radius, radius});
+        const scalar re = radius * l0;
+        scalar sumW = 0;
+        scalar sumWr2 = 0;
+        int neighbours = 0;
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            const scalar r = (x[j] - x[centre]).norm();
+            if (j != centre && r < re * (1 - 1e-9)) {
+                sumW += re / r - 1;
+                sumWr2 += (re / r - 1) * r * r;
+                ++neighbours;
+            }
+        }
+        INFO("re = " << radius << " l0: " << neighbours << " neighbours");
+        CHECK(k.n0 == Approx(sumW).epsilon(1e-12));
+        CHECK(k.lambdaLaplacian == Approx(sumWr2 / sumW).epsilon(1e-12));
+        CHECK(latticeNeighbourCount(3, radius) == neighbours);
+    }
+    CHECK(latticeNeighbourCount(3, 2.1) == 32);  // 6 at l0, 12 at sqrt 2, 8 at sqrt 3, 6 at 2
+}
+
+TEST_CASE("in 3D the gradient of a linear field is exact and the Laplacian of r^2 is 2d", "[operators][3D]")
+{
+    const scalar l0 = 0.01;
+    const std::vector<Vector> x = test::cubicLattice(11, l0);
+    const std::size_t centre = (5 * 11 + 5) * 11 + 5;  // a full 4 l0 neighbourhood
+    const KernelConstants kernel = KernelConstants::make(3, l0, {2.1, 2.1, 4.0});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+
+    const Vector slope(3.0, -2.0, 1.5);
+    const auto [linear, quadratic] = linearAndQuadratic(x, slope);
+    std::vector<Vector> grad(x.size());
+    gradient(list, kernel, {GradientScheme::standard, false}, x, linear, all, all, all, grad);
+    CHECK((grad[centre] - slope).norm() < 1e-10 * slope.norm());
+
+    std::vector<scalar> lap(x.size());
+    laplacian(list, kernel, std::span<const scalar>(quadratic), all, all, lap);
+    CHECK(lap[centre] == Approx(6.0).epsilon(1e-9));  // exact: lambda is the lattice's own
+
+    std::vector<scalar> n(x.size());
+    numberDensity(list, kernel.reNumberDensity, all, n);
+    CHECK(n[centre] == Approx(kernel.n0).epsilon(1e-12));
+    CHECK(n[0] < 0.5 * kernel.n0);  // a corner sees an eighth of the neighbourhood's volume
+}
+
 TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^2 is 2d",
           "[operators]")
 {
@@ -60,12 +131,7 @@ TEST_CASE("the gradient of a linear field is exact and the Laplacian of x^2 + y^
     const std::size_t centre = 7 * 15 + 7;  // 7 l0 from every edge: a full 4 l0 neighbourhood
 
     const Vector slope(3.0, -2.0, 0.0);
-    std::vector<scalar> linear(x.size());
-    std::vector<scalar> quadratic(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        linear[i] = 5.0 + slope.dot(x[i]);
-        quadratic[i] = x[i].squaredNorm();
-    }
+    const auto [linear, quadratic] = linearAndQuadratic(x, slope);
     std::vector<Vector> grad(x.size());
     gradient(list, kernel, {GradientScheme::standard, false}, x, linear, all, all, all, grad);
     CHECK(grad[centre].x() == Approx(slope.x()).epsilon(1e-10));

@@ -2,7 +2,7 @@
 // bit for bit:
 // with the default neighbour search (a Verlet list, rebuilt from scratch at the restart)
 // and the default method, with the stabilised set, with a time-dependent frame
-// acceleration, in binary and in ascii time folders, and with either Courant speed.
+// acceleration, in binary and in ascii time folders, with either Courant speed, and in 3D.
 
 #include "TankCase.hpp"
 
@@ -51,6 +51,15 @@ void checkRestart(const std::string& run, test::CaseFiles files, const ParticleF
     CHECK(largestMove > 0.1 * l0);  // the comparison is not of two resting states
     CHECK(readUniformTime(Case(once), "0.06").get<label>("index") ==
           readUniformTime(Case(split), "0.06").get<label>("index"));
+}
+
+// The stabilised set's three files included ahead of the case's own entries.
+void includeStabilisedSet(test::CaseFiles& files)
+{
+    for (const std::string file : {"system/mpsSchemes", "constant/mpsModels", "system/controlDict"}) {
+        const std::string name = std::filesystem::path(file).filename().string();
+        files.text[file] = "#includeEtc \"caseDicts/stabilised/" + name + "\"\n" + files.text[file];
+    }
 }
 
 // A small collapsing column, so that the state changes quickly.
@@ -105,10 +114,7 @@ TEST_CASE("restart with the defaults, the stabilised set, a moving frame and bot
     }
     SECTION("the stabilised set")
     {
-        for (const std::string file : {"system/mpsSchemes", "constant/mpsModels", "system/controlDict"}) {
-            const std::string name = std::filesystem::path(file).filename().string();
-            files.text[file] = "#includeEtc \"caseDicts/stabilised/" + name + "\"\n" + files.text[file];
-        }
+        includeStabilisedSet(files);
         checkRestart("stabilised", files, initial, spec.l0);
     }
     SECTION("a sinusoidal frame acceleration: the forcing continues in phase")
@@ -117,5 +123,26 @@ TEST_CASE("restart with the defaults, the stabilised set, a moving frame and bot
                                            "frameAccelerationCoeffs { motion sinusoidal; amplitude (0.05 0 0); "
                                            "omega 10; }\n";
         checkRestart("frame", files, initial, spec.l0);
+    }
+}
+
+TEST_CASE("restart in 3D equals an uninterrupted run", "[solver][restart][3D]")
+{
+    test::TankSpec spec = collapsingColumn();
+    spec.tankDepth = 4;  // walls front and back; the column fills the depth
+    const ParticleFields initial = test::makeTank(spec);
+    test::CaseFiles files(spec);
+    REQUIRE(files.lattice.dimension == 3);
+    files.text["system/mpsSchemes"] = "";
+    files.text["system/mpsSolution"] = "pressure { }\n";
+
+    SECTION("the defaults (the covered sphere)")
+    {
+        checkRestart("3D-defaults", files, initial, spec.l0);
+    }
+    SECTION("the stabilised set")
+    {
+        includeStabilisedSet(files);
+        checkRestart("3D-stabilised", files, initial, spec.l0);
     }
 }

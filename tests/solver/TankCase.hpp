@@ -1,7 +1,7 @@
 #pragma once
 // Test cases built in code: a rectangular tank (one wall layer and dummy layers around
-// the bottom and both sides, open at the top) with a block of fluid in its bottom-left
-// corner, written as a case directory the mpsSolve binary can run. Shared by the solver
+// the bottom and both sides, and in 3D front and back, open at the top) with a block of
+// fluid in its bottom-left corner (across the whole depth in 3D), written as a case directory the mpsSolve binary can run. Shared by the solver
 // tests and the solver benchmark.
 
 #include "core/CaseLattice.hpp"
@@ -32,6 +32,8 @@ struct TankSpec {
     int fluidColumns = 20;
     int fluidRows = 20;
     int wallLayers = 3;    // the first is `wall`, the others `dummy`
+    int tankDepth = 0;     // inner depth in l0 along z, walls front and back, fluid across it;
+                           // 0: a 2D tank
 };
 
 // Lobovsky's dam break at l0 = 0.02 m: a 0.6 x 0.3 m column in a 1.6 m tank.
@@ -48,20 +50,26 @@ inline TankSpec coarseDamBreak()
 
 inline ParticleFields makeTank(const TankSpec& spec)
 {
+    const bool threeD = spec.tankDepth > 0;
+    const int zFirst = threeD ? -spec.wallLayers : 0;
+    const int zEnd = threeD ? spec.tankDepth + spec.wallLayers : 1;
     std::vector<Vector> x;
     std::vector<label> type;
-    for (int b = -spec.wallLayers; b < spec.tankRows; ++b) {
-        for (int a = -spec.wallLayers; a < spec.tankColumns + spec.wallLayers; ++a) {
-            const int outside = std::max({a < 0 ? -a : 0, a >= spec.tankColumns ? a - spec.tankColumns + 1 : 0,
-                                          b < 0 ? -b : 0});
-            const bool isFluid = a >= 0 && a < spec.fluidColumns && b >= 0 && b < spec.fluidRows;
-            if (outside == 0 && !isFluid) {
-                continue;
+    for (int c = zFirst; c < zEnd; ++c) {
+        const int outsideZ = threeD ? std::max(c < 0 ? -c : 0, c >= spec.tankDepth ? c - spec.tankDepth + 1 : 0) : 0;
+        for (int b = -spec.wallLayers; b < spec.tankRows; ++b) {
+            for (int a = -spec.wallLayers; a < spec.tankColumns + spec.wallLayers; ++a) {
+                const int outside = std::max({a < 0 ? -a : 0, a >= spec.tankColumns ? a - spec.tankColumns + 1 : 0,
+                                              b < 0 ? -b : 0, outsideZ});
+                const bool isFluid = outside == 0 && a < spec.fluidColumns && b < spec.fluidRows;
+                if (outside == 0 && !isFluid) {
+                    continue;
+                }
+                x.emplace_back((a + 0.5) * spec.l0, (b + 0.5) * spec.l0, threeD ? (c + 0.5) * spec.l0 : 0.0);
+                type.push_back(outside == 0   ? static_cast<label>(ParticleType::fluid)
+                               : outside == 1 ? static_cast<label>(ParticleType::wall)
+                                              : static_cast<label>(ParticleType::dummy));
             }
-            x.emplace_back((a + 0.5) * spec.l0, (b + 0.5) * spec.l0, 0.0);
-            type.push_back(outside == 0   ? static_cast<label>(ParticleType::fluid)
-                           : outside == 1 ? static_cast<label>(ParticleType::wall)
-                                          : static_cast<label>(ParticleType::dummy));
         }
     }
     ParticleFields fields(x.size());
@@ -104,9 +112,12 @@ struct CaseFiles {
     explicit CaseFiles(const TankSpec& spec)
     {
         lattice.l0 = spec.l0;
+        lattice.dimension = spec.tankDepth > 0 ? 3 : 2;
         lattice.shapes = {"tank", "column"};
-        lattice.bounds = {{-spec.wallLayers * spec.l0, -spec.wallLayers * spec.l0, 0},
-                          {(spec.tankColumns + spec.wallLayers) * spec.l0, spec.tankRows * spec.l0, 0}};
+        const scalar zWall = spec.tankDepth > 0 ? spec.wallLayers * spec.l0 : 0;
+        lattice.bounds = {{-spec.wallLayers * spec.l0, -spec.wallLayers * spec.l0, -zWall},
+                          {(spec.tankColumns + spec.wallLayers) * spec.l0, spec.tankRows * spec.l0,
+                           spec.tankDepth * spec.l0 + zWall}};
         text["constant/g"] = "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n";
         text["constant/physicalProperties"] = "rho 1000;\n";
         text["constant/mpsModels"] = "models (gravity shifting collision);\n";
