@@ -8,9 +8,9 @@
 //     Written here rather than taken from Eigen for the threads: every vector operation of
 //     an iteration runs on the OpenMP threads, fused into three loops each thread takes on
 //     the same rows every time (Eigen's conjugate gradients run only the matrix product in
-//     parallel, on rows that move between threads). On the 7200-particle dam break's
-//     matrices a solve took the same time as Eigen's on one thread and 0.7 to 0.8 of it on
-//     two (docs/history.md, "Issue 17, second measurements").
+//     parallel, on rows that move between threads). In the damBreak tutorial to 0.3 s the
+//     solve took 0.93 of the time of Eigen's on one thread and 0.75 on two (docs/history.md,
+//     "Issue 17, second measurements").
 //
 //     Preconditioners (PCGPreconditioner::New): none, diagonal (fused into the loops),
 //     incompleteCholesky (Eigen's IncompleteCholesky of M) and BoomerAMG (hypre's
