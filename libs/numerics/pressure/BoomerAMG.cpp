@@ -1,7 +1,5 @@
 #include "numerics/pressure/BoomerAMG.hpp"
 
-#include "core/Selector.hpp"
-
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
@@ -10,8 +8,9 @@
 #include <sanitizer/lsan_interface.h>
 #endif
 
+#include <algorithm>
+#include <functional>
 #include <numeric>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,54 +63,7 @@ void startHypre()
     static const HypreSession session;
 }
 
-const Selector<int>& coarsenings()
-{
-    static const Selector<int> table("BoomerAMG coarsening", {
-        {"Falgout", 6},
-        {"PMIS", 8},
-        {"HMIS", 10},
-    });
-    return table;
-}
-
-const Selector<int>& smoothers()
-{
-    static const Selector<int> table("BoomerAMG smoother", {
-        {"GaussSeidel", 6},
-        {"l1GaussSeidel", 8},
-        {"Chebyshev", 16},
-        {"l1Jacobi", 18},
-    });
-    return table;
-}
-
 } // namespace
-
-BoomerAMGSettings BoomerAMGSettings::read(const Dictionary& dict)
-{
-    BoomerAMGSettings s;
-    s.coarsening = coarsenings().select(dict, "coarsening", "PMIS");
-    s.strongThreshold = dict.getOrDefault<scalar>("strongThreshold", s.strongThreshold);
-    if (!(s.strongThreshold > 0 && s.strongThreshold < 1)) {
-        std::ostringstream message;
-        message << "strongThreshold must lie between 0 and 1, not " << s.strongThreshold;
-        throw dict.error("strongThreshold", message.str());
-    }
-    s.aggressiveLevels = dict.getOrDefault<int>("aggressiveLevels", s.aggressiveLevels);
-    if (s.aggressiveLevels < 0) {
-        throw dict.error("aggressiveLevels", "aggressiveLevels must be 0 or more");
-    }
-    s.interpolationElements = dict.getOrDefault<int>("interpolationElements", s.interpolationElements);
-    if (s.interpolationElements < 1) {
-        throw dict.error("interpolationElements", "interpolationElements must be at least 1");
-    }
-    s.smoother = smoothers().select(dict, "smoother", "l1GaussSeidel");
-    s.smootherSweeps = dict.getOrDefault<int>("smootherSweeps", s.smootherSweeps);
-    if (s.smootherSweeps < 1) {
-        throw dict.error("smootherSweeps", "smootherSweeps must be at least 1");
-    }
-    return s;
-}
 
 // One process's matrix, right-hand side and correction in hypre's ParCSR form, and the
 // hierarchy built from the matrix.
@@ -122,7 +74,8 @@ struct BoomerAMGPreconditioner::Hierarchy {
     HYPRE_Solver amg = nullptr;
     std::vector<HYPRE_BigInt> rows;
 
-    explicit Hierarchy(const Eigen::SparseMatrix<scalar, Eigen::RowMajor, int>& A, const BoomerAMGSettings& s)
+    // Of M = -A.
+    explicit Hierarchy(const SparseMatrix& A, const BoomerAMGSettings& s)
     {
         const auto n = static_cast<HYPRE_BigInt>(A.rows());
         rows.resize(static_cast<std::size_t>(n));
@@ -132,13 +85,15 @@ struct BoomerAMGPreconditioner::Hierarchy {
             sizes[i] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
         }
         std::vector<HYPRE_BigInt> columns(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+        std::vector<scalar> values(static_cast<std::size_t>(A.nonZeros()));
+        std::transform(A.valuePtr(), A.valuePtr() + A.nonZeros(), values.begin(), std::negate<>());
 
         HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &matrix);
         HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR);
         HYPRE_IJMatrixSetRowSizes(matrix, sizes.data());
         HYPRE_IJMatrixInitialize(matrix);
         HYPRE_IJMatrixSetValues(matrix, static_cast<HYPRE_Int>(n), sizes.data(), rows.data(), columns.data(),
-                                A.valuePtr());
+                                values.data());
         HYPRE_IJMatrixAssemble(matrix);
         for (HYPRE_IJVector* v : {&residual, &correction}) {
             HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, v);
@@ -191,33 +146,36 @@ struct BoomerAMGPreconditioner::Hierarchy {
     }
 };
 
-BoomerAMGPreconditioner::BoomerAMGPreconditioner() { startHypre(); }
+BoomerAMGPreconditioner::BoomerAMGPreconditioner(const PressureSolverSettings& settings)
+    : settings_(settings.boomerAMG)
+{
+    startHypre();
+}
 
 BoomerAMGPreconditioner::~BoomerAMGPreconditioner() = default;
 
-void BoomerAMGPreconditioner::setUp(const Eigen::SparseMatrix<scalar, Eigen::RowMajor, int>& A)
+bool BoomerAMGPreconditioner::setUp(const SparseMatrix& A)
 {
     hierarchy_.reset();
     if (A.rows() == 0) {
-        ready_ = true;
-        return;
+        return true;
     }
     hierarchy_ = std::make_unique<Hierarchy>(A, settings_);
     const Hierarchy& h = *hierarchy_;
     HYPRE_ClearAllErrors();
     HYPRE_BoomerAMGSetup(h.amg, h.parMatrix(), Hierarchy::parVector(h.residual), Hierarchy::parVector(h.correction));
-    ready_ = HYPRE_GetError() == 0;
+    return HYPRE_GetError() == 0;
 }
 
-void BoomerAMGPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+void BoomerAMGPreconditioner::apply(const DenseVector& r, DenseVector& z) const
 {
+    z.setZero(r.size());
     if (!hierarchy_) {
         return;
     }
     const Hierarchy& h = *hierarchy_;
     const auto n = static_cast<HYPRE_Int>(h.rows.size());
     HYPRE_IJVectorSetValues(h.residual, n, h.rows.data(), r.data());
-    z.setZero();
     HYPRE_IJVectorSetValues(h.correction, n, h.rows.data(), z.data());
     HYPRE_BoomerAMGSolve(h.amg, h.parMatrix(), Hierarchy::parVector(h.residual), Hierarchy::parVector(h.correction));
     HYPRE_IJVectorGetValues(h.correction, n, h.rows.data(), z.data());

@@ -25,26 +25,16 @@ inline scalar rowProduct(const SparseMatrix& A, Index i, const DenseVector& v)
     return sum;
 }
 
-class NoPreconditioner final : public PCGPreconditioner {
-public:
-    NoPreconditioner(const PressureSolverSettings&) {}
-    bool setUp(const SparseMatrix& A) override
-    {
-        ones_ = DenseVector::Ones(A.rows());
-        return true;
-    }
-    void apply(const DenseVector& r, DenseVector& z) const override { z = r; }
-    const DenseVector* inverseDiagonal() const override { return &ones_; }
-
-private:
-    DenseVector ones_;
-};
-
-class DiagonalPreconditioner final : public PCGPreconditioner {
+// P = diag(M) (`diagonal`), or P = I (`none`, Identity).
+template <bool Identity> class DiagonalPreconditioner final : public PCGPreconditioner {
 public:
     DiagonalPreconditioner(const PressureSolverSettings&) {}
     bool setUp(const SparseMatrix& A) override
     {
+        if (Identity) {
+            inverse_ = DenseVector::Ones(A.rows());
+            return true;
+        }
         inverse_.resize(A.rows());
         bool positive = true;
 #pragma omp parallel for schedule(static) reduction(&& : positive) if (A.rows() > parallelThreshold)
@@ -65,26 +55,19 @@ private:
     DenseVector inverse_;
 };
 
-// A preconditioner with Eigen's interface (compute, solve, info), built from M = -A.
-template <class Factorisation> class FactorisedPreconditioner final : public PCGPreconditioner {
+// Eigen's incomplete Cholesky factorisation of M = -A.
+class IncompleteCholeskyPreconditioner final : public PCGPreconditioner {
 public:
-    FactorisedPreconditioner(const PressureSolverSettings& settings)
-    {
-        if constexpr (std::is_same_v<Factorisation, BoomerAMGPreconditioner>) {
-            factorisation_.configure(settings.boomerAMG);
-        }
-    }
+    IncompleteCholeskyPreconditioner(const PressureSolverSettings&) {}
     bool setUp(const SparseMatrix& A) override
     {
-        negated_ = -A;
-        factorisation_.compute(negated_);
+        factorisation_.compute(SparseMatrix(-A));
         return factorisation_.info() == Eigen::Success;
     }
     void apply(const DenseVector& r, DenseVector& z) const override { z = factorisation_.solve(r); }
 
 private:
-    SparseMatrix negated_;
-    Factorisation factorisation_;
+    Eigen::IncompleteCholesky<scalar> factorisation_;
 };
 
 using Constructor = Factory<PCGPreconditioner, const PressureSolverSettings&>;
@@ -92,10 +75,10 @@ using Constructor = Factory<PCGPreconditioner, const PressureSolverSettings&>;
 const Selector<Constructor::Function>& preconditioners()
 {
     static const Selector<Constructor::Function> table("PCG preconditioner", {
-        {"none", Constructor::of<NoPreconditioner>},
-        {"diagonal", Constructor::of<DiagonalPreconditioner>},
-        {"incompleteCholesky", Constructor::of<FactorisedPreconditioner<Eigen::IncompleteCholesky<scalar>>>},
-        {"BoomerAMG", Constructor::of<FactorisedPreconditioner<BoomerAMGPreconditioner>>},
+        {"none", Constructor::of<DiagonalPreconditioner<true>>},
+        {"diagonal", Constructor::of<DiagonalPreconditioner<false>>},
+        {"incompleteCholesky", Constructor::of<IncompleteCholeskyPreconditioner>},
+        {"BoomerAMG", Constructor::of<BoomerAMGPreconditioner>},
     });
     return table;
 }
@@ -129,7 +112,8 @@ SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, Dense
         return {0, 0, true};
     }
     const scalar threshold = tolerance * tolerance * bb;
-    // z = P^-1 r and r.z, for a preconditioner that is not a diagonal (which the loops fuse).
+    // z = P^-1 r and r.z: at the start, and in every iteration for a preconditioner that is
+    // not a diagonal (the loops fuse a diagonal).
     const auto precondition = [&] {
         preconditioner.apply(r, z);
         scalar rz = 0;
@@ -143,12 +127,7 @@ SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, Dense
     int iterations = 0;
     scalar rz = 0;
     if (rr > threshold) {
-        if (inverseDiagonal) {
-            z = inverseDiagonal->cwiseProduct(r);
-            rz = r.dot(z);
-        } else {
-            rz = precondition();
-        }
+        rz = precondition();
         p = z;
     }
     while (rr > threshold && iterations < maxIter) {

@@ -30,7 +30,7 @@ public:
     virtual bool setUp(const SparseMatrix& A) = 0;
     virtual void apply(const DenseVector& r, DenseVector& z) const = 0;
     // The inverse of P when P is a diagonal: then conjugateGradient fuses it into its
-    // loops and never calls apply().
+    // loops after the first apply().
     virtual const DenseVector* inverseDiagonal() const { return nullptr; }
 
     // none | diagonal | incompleteCholesky | BoomerAMG: `preconditioner` of the `pressure`

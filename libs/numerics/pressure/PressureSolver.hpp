@@ -8,7 +8,7 @@
 //       PCG       conjugate gradients on -A (pressure/ConjugateGradient.hpp), only for a
 //                 symmetric matrix (`wallBoundary dummyParticles;`); preconditioner none | diagonal |
 //                 incompleteCholesky | BoomerAMG (hypre's algebraic multigrid,
-//                 pressure/BoomerAMG.hpp, with its settings). One matrix product an
+//                 pressure/BoomerAMG.hpp, its settings in BoomerAMGSettings.hpp). One matrix product an
 //                 iteration against BiCGSTAB's two: on the 7200-particle dam break the
 //                 diagonal PCG solve takes 0.7 of BiCGSTAB's time (benchmarkDamBreak
 //                 dummyWalls dummyWallsPCG), the incomplete Cholesky one 1.4 (its
@@ -34,7 +34,7 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Selector.hpp"
-#include "numerics/pressure/BoomerAMG.hpp"
+#include "numerics/pressure/BoomerAMGSettings.hpp"
 #include "core/Types.hpp"
 
 #include <Eigen/SparseCore>
