@@ -74,16 +74,23 @@ Size damBreak(double fluidParticles)
     return size;
 }
 
+// The value after option argv[a]; a is moved onto it.
+std::string optionValue(int& a, int argc, char* argv[])
+{
+    if (a + 1 >= argc) {
+        throw std::runtime_error(std::string("option ") + argv[a] + " needs a value");
+    }
+    return argv[++a];
+}
+
 long positiveOption(int& a, int argc, char* argv[])
 {
     const std::string option = argv[a];
-    if (a + 1 >= argc) {
-        throw std::runtime_error("option " + option + " needs a value");
-    }
+    const std::string text = optionValue(a, argc, argv);
     char* end = nullptr;
-    const double value = std::strtod(argv[++a], &end);
+    const double value = std::strtod(text.c_str(), &end);
     if (!(value >= 1) || *end != '\0') {
-        throw std::runtime_error("option " + option + ": expected a positive whole number, not '" + argv[a] + "'");
+        throw std::runtime_error("option " + option + ": expected a positive whole number, not '" + text + "'");
     }
     return static_cast<long>(value);
 }
@@ -103,8 +110,10 @@ int main(int argc, char* argv[])
                 maxParticles = positiveOption(a, argc, argv);
             } else if (option == "-steps") {
                 steps = positiveOption(a, argc, argv);
-            } else if ((option == "-schemes" || option == "-pressure") && a + 1 < argc) {
-                (option == "-schemes" ? schemes : pressure) = argv[++a];
+            } else if (option == "-schemes") {
+                schemes = optionValue(a, argc, argv);
+            } else if (option == "-pressure") {
+                pressure = optionValue(a, argc, argv);
             } else if (option == "-h" || option == "-help" || option == "--help") {
                 std::cout << "Usage: benchmarkScaling [-maxParticles 1000000] [-steps 10] [-schemes ENTRIES] "
                              "[-pressure ENTRIES]\n";
