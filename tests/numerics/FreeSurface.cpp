@@ -34,26 +34,42 @@ struct Block {
 
 } // namespace
 
-TEST_CASE("free-surface detection flags exactly the outer rows of a block", "[freeSurface]")
+namespace {
+
+// Both tests on a block of side^dimension particles in vacuum flag exactly its outer layer.
+void checkOuterLayerFlagged(int dimension, int side)
 {
-    const Block block;
-    const int side = Block::side;
-    const auto& [x, kernel, list, all, n] = block;
+    const scalar l0 = 0.01;
+    const std::vector<Vector> x = dimension == 2 ? test::squareLattice(side, side, l0) : test::cubicLattice(side, l0);
+    const KernelConstants kernel = KernelConstants::make(dimension, l0, {2.1, 2.1, dimension == 2 ? 4.0 : 2.1});
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    std::vector<scalar> n(x.size());
+    numberDensity(list, kernel.reNumberDensity, all, n);
+    const auto onFace = [&](scalar coordinate) { return coordinate < 0.5 * l0 || coordinate > (side - 1.5) * l0; };
+    const std::size_t outerCount = static_cast<std::size_t>(std::pow(side, dimension) - std::pow(side - 2, dimension));
 
     for (const FreeSurfaceScheme scheme : {FreeSurfaceScheme::numberDensity, FreeSurfaceScheme::coveredCircle}) {
         FreeSurfaceSettings settings;
         settings.scheme = scheme;
         std::vector<std::uint8_t> flags(x.size());
         const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, flags);
-        INFO("scheme " << freeSurfaceSchemes().nameOf(scheme));
-        CHECK(count == std::size_t(4 * side - 4));
-        for (int b = 0; b < side; ++b) {
-            for (int a = 0; a < side; ++a) {
-                const bool outer = a == 0 || b == 0 || a == side - 1 || b == side - 1;
-                CHECK(bool(flags[b * side + a]) == outer);
-            }
+        INFO(dimension << "D, scheme " << freeSurfaceSchemes().nameOf(scheme));
+        CHECK(count == outerCount);
+        std::size_t wrong = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const bool outer = onFace(x[i].x()) || onFace(x[i].y()) || (dimension == 3 && onFace(x[i].z()));
+            wrong += bool(flags[i]) != outer;
         }
+        CHECK(wrong == 0);
     }
+}
+
+} // namespace
+
+TEST_CASE("free-surface detection flags exactly the outer rows of a block", "[freeSurface]")
+{
+    checkOuterLayerFlagged(2, 12);
 }
 
 TEST_CASE("the covered circle is uncovered by a neighbour farther than the cover radius",
@@ -196,31 +212,7 @@ TEST_CASE("the neighbour count keeps a well-surrounded particle with a low n off
 
 TEST_CASE("in 3D both tests flag exactly the outer layer of a cube", "[freeSurface][3D]")
 {
-    constexpr int side = 8;
-    const scalar l0 = 0.01;
-    const std::vector<Vector> x = test::cubicLattice(side, l0);
-    const KernelConstants kernel = KernelConstants::make(3, l0, {2.1, 2.1, 2.1});
-    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
-    const auto all = test::allOf(x.size());
-    std::vector<scalar> n(x.size());
-    numberDensity(list, kernel.reNumberDensity, all, n);
-
-    for (const FreeSurfaceScheme scheme : {FreeSurfaceScheme::numberDensity, FreeSurfaceScheme::coveredCircle}) {
-        FreeSurfaceSettings settings;
-        settings.scheme = scheme;
-        std::vector<std::uint8_t> flags(x.size());
-        const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, flags);
-        INFO("scheme " << freeSurfaceSchemes().nameOf(scheme));
-        CHECK(count == std::size_t(side * side * side - (side - 2) * (side - 2) * (side - 2)));
-        std::size_t wrong = 0;
-        for (std::size_t i = 0; i < x.size(); ++i) {
-            const auto onFace = [&](scalar coordinate) {
-                return coordinate < 0.5 * l0 || coordinate > (side - 1.5) * l0;
-            };
-            wrong += bool(flags[i]) != (onFace(x[i].x()) || onFace(x[i].y()) || onFace(x[i].z()));
-        }
-        CHECK(wrong == 0);
-    }
+    checkOuterLayerFlagged(3, 8);
 }
 
 TEST_CASE("the covered sphere's points are spread evenly over the unit sphere", "[freeSurface][3D]")
