@@ -14,7 +14,7 @@
 //     benchmarkScaling [-maxParticles 1000000] [-steps 10] [-schemes ENTRIES] [-pressure ENTRIES]
 //     benchmarkScaling -schemes "wallBoundary dummyParticles;" -pressure "solver PCG; preconditioner BoomerAMG;"
 //         ENTRIES: system/mpsSchemes entries, and entries of system/mpsSolution's pressure
-//     OMP_NUM_THREADS=2 benchmarkScaling ...     (one thread by default, as mpsSolve)
+//     OMP_NUM_THREADS=1 benchmarkScaling ...     (every core by default, as mpsSolve)
 
 #include "TankCase.hpp"
 

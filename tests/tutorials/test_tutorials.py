@@ -47,9 +47,10 @@ class Tutorials(unittest.TestCase):
         # the top layer's centres l0/2 below the water's top, carry p = 0, so the pressure
         # is rho g (H - l0/2 - y): the bed and the probes sit l0 / (2 H) below rho g (H - y),
         # within 0.5 % of rho g H; the water stays at rest within 2 % of sqrt(g H).
-        folder = variants.run("hydrostatic3D", l0=0.02, end_time=0.3)
+        l0 = 0.02
+        folder = variants.run("hydrostatic3D", l0=l0, end_time=0.3)
         m = caseMetrics.hydrostatic(folder, caseMetrics.HYDROSTATIC3D_DEPTH)
-        surfaceOffset = 0.02 / 2 / caseMetrics.HYDROSTATIC3D_DEPTH
+        surfaceOffset = l0 / 2 / caseMetrics.HYDROSTATIC3D_DEPTH
         self.assertLess(abs(m["bedError"] + surfaceOffset), 0.005)
         for error in m["probeErrors"]:
             self.assertLess(abs(error + surfaceOffset), 0.005)
