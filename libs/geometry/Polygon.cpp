@@ -51,7 +51,7 @@ std::string pointName(std::size_t i)
 } // namespace
 
 Polygon::Polygon(const std::string& name, const Dictionary& dict, int dimension)
-    : Shape(name, dict, dimension, {"points", "fill", "layers"})
+    : Shape(name, dict, dimension, {"points", "fill", "layers"}), fill_(dict, role(), "polygon")
 {
     if (dimension != 2) {
         throw dict.error("type", "polygon shapes are 2D only, but the case has dimension " +
@@ -62,22 +62,6 @@ Polygon::Polygon(const std::string& name, const Dictionary& dict, int dimension)
         points_.pop_back();
     }
     checkOutline(dict);
-
-    if (dict.getOrDefault<bool>("fill", true)) {
-        if (dict.found("layers")) {
-            throw dict.error("layers", "'layers' sets the band of an unfilled polygon (fill no); "
-                                       "a filled polygon has none");
-        }
-        return;
-    }
-    if (role() == Role::fluid) {
-        throw dict.error("fill", "a fluid polygon must be filled (fill yes): a band of particles "
-                                 "along the outline is a wall");
-    }
-    bandLayers_ = dict.get<int>("layers");
-    if (*bandLayers_ < 1) {
-        throw dict.error("layers", "expected at least 1 layer, found " + std::to_string(*bandLayers_));
-    }
 }
 
 void Polygon::checkOutline(const Dictionary& dict) const
@@ -179,15 +163,9 @@ std::vector<LatticeSite> Polygon::sites(const Lattice& lattice) const
         for (auto i = columns.first; i <= columns.last; ++i) {
             const LatticeIndex index{i, j, 0};
             const Vector centre = lattice.centre(index);
-            const scalar distance = distanceToOutline(centre);
-            if (distance <= lattice.tolerance() || !encloses(centre)) {
-                continue;
-            }
-            if (!bandLayers_) {
-                sites.push_back({index, filledType()});
-            } else if (distance < *bandLayers_ * lattice.l0() - lattice.tolerance()) {
-                const bool firstLayer = distance < lattice.l0() - lattice.tolerance();
-                sites.push_back({index, firstLayer ? ParticleType::wall : ParticleType::dummy});
+            const scalar depth = encloses(centre) ? distanceToOutline(centre) : 0;
+            if (const auto type = fill_.typeAt(depth, lattice, filledType())) {
+                sites.push_back({index, *type});
             }
         }
     }

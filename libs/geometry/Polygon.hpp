@@ -1,12 +1,9 @@
 #pragma once
 // Description
 //     A 2D polygon: a closed outline through `points` (the last point joins the first; a
-//     repeated first point at the end is allowed and dropped), in either orientation.
-//     `fill yes` puts a particle on every site strictly inside (role fluid or wall; a wall
-//     fill is all wall type, like a wall box); `fill no` (role wall only) puts a band of
-//     particles inside the outline along its edges: the sites closer than `layers` l0 to
-//     the outline, those closer than l0 wall type and the deeper ones dummy, as a tank's
-//     layers, so a hollow obstacle in the fluid gets the wall treatment the case needs.
+//     repeated first point at the end is allowed and dropped), in either orientation,
+//     filled (`fill yes`) or a band of wall and dummy layers along its edges (`fill no`,
+//     `layers`; see Fill.hpp).
 //
 //     The outline must have at least 3 points, no repeated consecutive points, a non-zero
 //     area, and must not cross or touch itself. Polygons are 2D only (an error in 3D).
@@ -21,9 +18,8 @@
 //         // layers 3;                         // with fill no: the band's thickness
 //     }
 
+#include "geometry/Fill.hpp"
 #include "geometry/Shape.hpp"
-
-#include <optional>
 
 namespace mps::geometry {
 
@@ -32,7 +28,7 @@ public:
     Polygon(const std::string& name, const Dictionary& dict, int dimension);
 
     const std::vector<Vector>& points() const { return points_; }
-    bool filled() const { return !bandLayers_; }
+    bool filled() const { return fill_.filled(); }
 
     Vector lowerCorner() const override;
     std::vector<LatticeSite> sites(const Lattice& lattice) const override;
@@ -48,7 +44,7 @@ private:
     void checkOutline(const Dictionary& dict) const;
 
     std::vector<Vector> points_;
-    std::optional<int> bandLayers_;  // set for `fill no`
+    Fill fill_;
 };
 
 } // namespace mps::geometry

@@ -1,6 +1,7 @@
 #include "geometry/Shape.hpp"
 
 #include "geometry/Box.hpp"
+#include "geometry/Cylinder.hpp"
 #include "geometry/PointInput.hpp"
 #include "geometry/Polygon.hpp"
 #include "geometry/Tank.hpp"
@@ -14,6 +15,7 @@ const Selector<Shape::Constructor::Function>& Shape::types()
         {"box", Constructor::of<Box>},
         {"tank", Constructor::of<Tank>},
         {"polygon", Constructor::of<Polygon>},
+        {"cylinder", Constructor::of<Cylinder>},
     });
     return table;
 }

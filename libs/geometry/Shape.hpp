@@ -3,11 +3,11 @@
 //     A region of system/generateDict that the generator fills with particles on the shared
 //     lattice. Each shape is a sub-dictionary of `shapes`, named by its keyword, with the
 //     entries every shape has,
-//         type    box | tank | polygon;
+//         type    box | tank | polygon | cylinder;
 //         role    fluid | wall;       // a tank is always a wall
 //         U       (0 0 0);            // initial velocity, optional (default zero)
-//     and the entries of its type (see Box.hpp, Tank.hpp, Polygon.hpp). Unknown keywords
-//     and types are errors that suggest the closest valid spelling.
+//     and the entries of its type (see Box.hpp, Tank.hpp, Polygon.hpp, Cylinder.hpp).
+//     Unknown keywords and types are errors that suggest the closest valid spelling.
 //
 //     A shape only says which lattice sites it covers and which particle type it puts on
 //     each; how overlapping shapes are resolved is the generator's rule (ParticleGenerator.hpp).
@@ -58,7 +58,7 @@ public:
     // Builds the shape of `dict` (the sub-dictionary `name` of `shapes`) by its `type`.
     static std::unique_ptr<Shape> New(const std::string& name, const Dictionary& dict, int dimension);
     using Constructor = Factory<Shape, const std::string&, const Dictionary&, int>;
-    static const Selector<Constructor::Function>& types();  // box | tank | polygon
+    static const Selector<Constructor::Function>& types();  // box | tank | polygon | cylinder
     static const Selector<Role>& roles();                   // fluid | wall
 
 protected:

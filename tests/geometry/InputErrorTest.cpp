@@ -48,7 +48,7 @@ TEST_CASE("bad generateDicts give the file, line and entry", "[geometry][errors]
          "unknown keyword 'lo' in dictionary 'generateDict'"},
         {generateDict(0.1, 2, "column { type boxx; role fluid; min (0 0); max (0.4 0.3); }\n"), 5,
          "keyword 'type' in dictionary 'generateDict.shapes.column': unknown shape type 'boxx'; valid names: box "
-         "polygon tank; did you mean 'box'?"},
+         "cylinder polygon tank; did you mean 'box'?"},
         {generateDict(0.1, 2, fluidColumn + "wall { type box; role wal; min (0 0); max (0.4 0.3); }\n"), 6,
          "unknown role 'wal'; valid names: fluid wall; did you mean 'wall'?"},
         {generateDict(0.1, 2, "column { type box; role fluid; mins (0 0); max (0.4 0.3); }\n"), 0,
@@ -101,6 +101,22 @@ TEST_CASE("bad generateDicts give the file, line and entry", "[geometry][errors]
          "keyword 'fill' in dictionary 'generateDict.shapes.p': a fluid polygon must be filled"},
         {generateDict(0.1, 2, "p { type polygon; role wall; layers 2; points ((0 0) (1 0) (0 1)); }\n"), 5,
          "'layers' sets the band of an unfilled polygon (fill no)"},
+        {generateDict(0.1, 3, "c { type cylinder; role wall; point1 (0 0 0); point2 (0 1 0); radius 0; }\n"), 5,
+         "keyword 'radius' in dictionary 'generateDict.shapes.c': expected a positive radius, found 0"},
+        {generateDict(0.1, 3, "c { type cylinder; role wall; point1 (0 0 0); point2 (0 1 0); radius -0.2; }\n"), 5,
+         "expected a positive radius, found -0.2"},
+        {generateDict(0.1, 3, "c\n{\n type cylinder; role wall; radius 0.2;\n point1 (1 2 3);\n point2 (1 2 3);\n}\n"), 9,
+         "keyword 'point2' in dictionary 'generateDict.shapes.c': point1 and point2 are the same point: the "
+         "cylinder's axis has no length"},
+        {generateDict(0.1, 2, "c { type cylinder; role wall; point1 (0 0); point2 (0 1); radius 0.2; }\n"), 5,
+         "keyword 'point1' in dictionary 'generateDict.shapes.c': a 2D cylinder is a disc, its axis normal to the "
+         "plane: give its centre (x y) and radius"},
+        {generateDict(0.1, 3, "c { type cylinder; role wall; centre (0 0 0); radius 0.2; }\n"), 5,
+         "keyword 'centre' in dictionary 'generateDict.shapes.c': a 3D cylinder is given by its axis"},
+        {generateDict(0.1, 2, "c { type cylinder; role fluid; centre (0 0); radius 0.2; fill no; layers 2; }\n"), 5,
+         "keyword 'fill' in dictionary 'generateDict.shapes.c': a fluid cylinder must be filled"},
+        {generateDict(0.1, 2, "c { type cylinder; role wall; centre (0 0); radius 0.2; fill no; layers 0; }\n"), 5,
+         "keyword 'layers' in dictionary 'generateDict.shapes.c': expected at least 1 layer, found 0"},
     };
     for (const auto& bad : cases) {
         INFO(bad.text);
