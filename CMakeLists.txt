@@ -36,7 +36,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)
 find_package(HYPRE REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOXML)
 # g++ 12 implements OpenMP 4.5; nothing here needs more.
 find_package(OpenMP)
 

@@ -2,8 +2,8 @@
 
 namespace mps::geometry {
 
-Box::Box(const std::string& name, const Dictionary& dict, int dimension)
-    : Shape(name, dict, dimension, {"min", "max"}), bounds_(readBounds(dict, dimension))
+Box::Box(const std::string& name, const Dictionary& dict, const ShapeContext& context)
+    : Shape(name, dict, context.dimension, {"min", "max"}), bounds_(readBounds(dict, context.dimension))
 {
 }
 

@@ -22,7 +22,7 @@ namespace mps::geometry {
 
 class Box : public Shape {
 public:
-    Box(const std::string& name, const Dictionary& dict, int dimension);
+    Box(const std::string& name, const Dictionary& dict, const ShapeContext& context);
 
     const Bounds& bounds() const { return bounds_; }
 

@@ -9,9 +9,9 @@
 
 namespace mps::geometry {
 
-Cylinder::Cylinder(const std::string& name, const Dictionary& dict, int dimension)
-    : Shape(name, dict, dimension, {"point1", "point2", "centre", "radius", "fill", "layers"}),
-      dimension_(dimension),
+Cylinder::Cylinder(const std::string& name, const Dictionary& dict, const ShapeContext& context)
+    : Shape(name, dict, context.dimension, {"point1", "point2", "centre", "radius", "fill", "layers"}),
+      dimension_(context.dimension),
       radius_(dict.get<scalar>("radius")),
       fill_(dict, role(), "cylinder")
 {
@@ -20,22 +20,22 @@ Cylinder::Cylinder(const std::string& name, const Dictionary& dict, int dimensio
         message << "expected a positive radius, found " << radius_;
         throw dict.error("radius", message.str());
     }
-    if (dimension == 2) {
+    if (dimension_ == 2) {
         for (const char* keyword : {"point1", "point2"}) {
             if (dict.found(keyword)) {
                 throw dict.error(keyword, "a 2D cylinder is a disc, its axis normal to the plane: give its "
                                           "centre (x y) and radius, not point1 and point2");
             }
         }
-        point1_ = point2_ = readPoint(dict, "centre", dimension);
+        point1_ = point2_ = readPoint(dict, "centre", dimension_);
         return;
     }
     if (dict.found("centre")) {
         throw dict.error("centre", "a 3D cylinder is given by its axis, point1 (x y z) to point2 (x y z), "
                                    "and radius; 'centre' is for the disc of a 2D case");
     }
-    point1_ = readPoint(dict, "point1", dimension);
-    point2_ = readPoint(dict, "point2", dimension);
+    point1_ = readPoint(dict, "point1", dimension_);
+    point2_ = readPoint(dict, "point2", dimension_);
     if (point1_ == point2_) {
         throw dict.error("point2", "point1 and point2 are the same point: the cylinder's axis has no length");
     }

@@ -29,7 +29,7 @@ namespace mps::geometry {
 
 class Cylinder : public Shape {
 public:
-    Cylinder(const std::string& name, const Dictionary& dict, int dimension);
+    Cylinder(const std::string& name, const Dictionary& dict, const ShapeContext& context);
 
     scalar radius() const { return radius_; }
     // The axis's ends; equal (the disc's centre) in 2D.

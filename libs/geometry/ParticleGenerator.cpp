@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <tuple>
 #include <unordered_map>
@@ -32,8 +33,15 @@ scalar readSpacing(const Dictionary& dict)
     return l0;
 }
 
+// generateDict lives in <case>/system/: the case is the folder above its folder.
+std::filesystem::path caseDirectoryOf(const Dictionary& generateDict)
+{
+    return std::filesystem::path(generateDict.where().file).parent_path().parent_path();
+}
+
 std::vector<std::unique_ptr<Shape>> readShapes(const Dictionary& dict, int dimension)
 {
+    const ShapeContext context{dimension, caseDirectoryOf(dict)};
     dict.checkKeywords({"l0", "dimension", "origin", "shapes"});
     const Dictionary& shapesDict = dict.subDict("shapes");
     std::vector<std::unique_ptr<Shape>> shapes;
@@ -42,7 +50,7 @@ std::vector<std::unique_ptr<Shape>> readShapes(const Dictionary& dict, int dimen
             throw shapesDict.error(entry.keyword(), "expected a shape sub-dictionary "
                                                     "'" + entry.keyword() + " { type ...; role ...; ... }'");
         }
-        shapes.push_back(Shape::New(entry.keyword(), entry.dict(), dimension));
+        shapes.push_back(Shape::New(entry.keyword(), entry.dict(), context));
     }
     if (shapes.empty()) {
         throw dict.error("shapes", "expected at least one shape");

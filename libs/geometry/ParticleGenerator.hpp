@@ -6,9 +6,14 @@
 //     label of every particle it makes, and constant/lattice lists the names in that order.
 //
 //     One lattice for all shapes: its origin is `origin` when given, else the lower corner
-//     of the first shape (a tank's inner corner, a box's min, a polygon's or cylinder's
-//     bounding-box min). Shapes whose corners lie on the lattice's cell faces therefore
-//     line up exactly; a shape off the faces still gets only lattice sites, those inside it.
+//     of the first shape (a tank's inner corner, a box's min, a polygon's, cylinder's or
+//     STL surface's bounding-box min). Shapes whose corners lie on the lattice's cell faces
+//     therefore line up exactly; a shape off the faces still gets only lattice sites, those
+//     inside it.
+//
+//     Files a shape reads (an STL surface's `file`) are relative to the case directory:
+//     generateDict is <case>/system/generateDict, so the case is the folder above the one
+//     the dictionary was read from.
 //
 //     Overlaps: shapes are applied in order and every site keeps one particle. A site
 //     keeps the particle of the highest kind, wall over dummy over fluid, and among equal
@@ -19,9 +24,9 @@
 //     lattice sites, no two are closer than l0.
 //
 //     Checked before anything is made: l0 > 0, dimension 2 or 3, at least one shape,
-//     each shape's entries (Box.hpp, Tank.hpp, Polygon.hpp, Cylinder.hpp). After the
-//     overlaps: every shape covers a lattice site and every fluid shape keeps at least one
-//     fluid particle.
+//     each shape's entries (Box.hpp, Tank.hpp, Polygon.hpp, Cylinder.hpp, StlSurface.hpp;
+//     an STL file is read and checked here too). After the overlaps: every shape covers a
+//     lattice site and every fluid shape keeps at least one fluid particle.
 //
 // Usage (system/generateDict)
 //     l0          0.005;          // lattice spacing [m]
@@ -33,6 +38,8 @@
 //         column { type box; role fluid; min (0 0 0); max (0.6 0.3 0); U (0 0 0); }
 //         wedge  { type polygon; role wall; points ((1 0) (1.2 0) (1.1 0.1)); fill yes; }
 //         drop   { type cylinder; role fluid; centre (1.3 0.4); radius 0.04; }  // 2D: a disc
+//         // 3D: pillar { type cylinder; role wall; point1 (1 0 0.2); point2 (1 0.5 0.2); radius 0.05; }
+//         // 3D: hull { type stl; role wall; file "constant/geometry/hull.stl"; scale 0.001; }
 //     }
 
 #include "core/CaseLattice.hpp"

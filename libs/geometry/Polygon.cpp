@@ -1,5 +1,6 @@
 #include "geometry/Polygon.hpp"
 
+#include "geometry/PointDistance.hpp"
 #include "geometry/PointInput.hpp"
 
 #include <algorithm>
@@ -36,13 +37,6 @@ bool segmentsMeet(const Vector& a, const Vector& b, const Vector& c, const Vecto
            (cda == 0 && withinSegment(c, d, a)) || (cdb == 0 && withinSegment(c, d, b));
 }
 
-scalar distanceToSegment(const Vector& point, const Vector& a, const Vector& b)
-{
-    const Vector edge = b - a;
-    const scalar along = std::clamp((point - a).dot(edge) / edge.squaredNorm(), scalar(0), scalar(1));
-    return (point - (a + along * edge)).norm();
-}
-
 std::string pointName(std::size_t i)
 {
     return "point " + std::to_string(i + 1);
@@ -50,12 +44,12 @@ std::string pointName(std::size_t i)
 
 } // namespace
 
-Polygon::Polygon(const std::string& name, const Dictionary& dict, int dimension)
-    : Shape(name, dict, dimension, {"points", "fill", "layers"}), fill_(dict, role(), "polygon")
+Polygon::Polygon(const std::string& name, const Dictionary& dict, const ShapeContext& context)
+    : Shape(name, dict, context.dimension, {"points", "fill", "layers"}), fill_(dict, role(), "polygon")
 {
-    if (dimension != 2) {
+    if (context.dimension != 2) {
         throw dict.error("type", "polygon shapes are 2D only, but the case has dimension " +
-                                     std::to_string(dimension));
+                                     std::to_string(context.dimension));
     }
     points_ = readPointList(dict, "points");
     if (points_.size() > 1 && points_.front() == points_.back()) {

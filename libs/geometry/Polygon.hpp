@@ -25,7 +25,7 @@ namespace mps::geometry {
 
 class Polygon : public Shape {
 public:
-    Polygon(const std::string& name, const Dictionary& dict, int dimension);
+    Polygon(const std::string& name, const Dictionary& dict, const ShapeContext& context);
 
     const std::vector<Vector>& points() const { return points_; }
     bool filled() const { return fill_.filled(); }

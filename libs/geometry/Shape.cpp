@@ -4,6 +4,7 @@
 #include "geometry/Cylinder.hpp"
 #include "geometry/PointInput.hpp"
 #include "geometry/Polygon.hpp"
+#include "geometry/StlSurface.hpp"
 #include "geometry/Tank.hpp"
 
 namespace mps::geometry {
@@ -16,6 +17,7 @@ const Selector<Shape::Constructor::Function>& Shape::types()
         {"tank", Constructor::of<Tank>},
         {"polygon", Constructor::of<Polygon>},
         {"cylinder", Constructor::of<Cylinder>},
+        {"stl", Constructor::of<StlSurface>},
     });
     return table;
 }
@@ -41,9 +43,9 @@ Shape::Shape(const std::string& name, const Dictionary& dict, int dimension,
     U_ = dict.found("U") ? readPoint(dict, "U", dimension) : Vector::Zero();
 }
 
-std::unique_ptr<Shape> Shape::New(const std::string& name, const Dictionary& dict, int dimension)
+std::unique_ptr<Shape> Shape::New(const std::string& name, const Dictionary& dict, const ShapeContext& context)
 {
-    return types().select(dict, "type")(name, dict, dimension);
+    return types().select(dict, "type")(name, dict, context);
 }
 
 } // namespace mps::geometry

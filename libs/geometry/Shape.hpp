@@ -3,11 +3,12 @@
 //     A region of system/generateDict that the generator fills with particles on the shared
 //     lattice. Each shape is a sub-dictionary of `shapes`, named by its keyword, with the
 //     entries every shape has,
-//         type    box | tank | polygon | cylinder;
+//         type    box | tank | polygon | cylinder | stl;
 //         role    fluid | wall;       // a tank is always a wall
 //         U       (0 0 0);            // initial velocity, optional (default zero)
-//     and the entries of its type (see Box.hpp, Tank.hpp, Polygon.hpp, Cylinder.hpp).
-//     Unknown keywords and types are errors that suggest the closest valid spelling.
+//     and the entries of its type (see Box.hpp, Tank.hpp, Polygon.hpp, Cylinder.hpp,
+//     StlSurface.hpp). Unknown keywords and types are errors that suggest the closest valid
+//     spelling.
 //
 //     A shape only says which lattice sites it covers and which particle type it puts on
 //     each; how overlapping shapes are resolved is the generator's rule (ParticleGenerator.hpp).
@@ -17,6 +18,7 @@
 #include "core/Selector.hpp"
 #include "geometry/Lattice.hpp"
 
+#include <filesystem>
 #include <initializer_list>
 #include <memory>
 #include <string>
@@ -28,6 +30,13 @@ namespace mps::geometry {
 struct LatticeSite {
     LatticeIndex index;
     ParticleType type;
+};
+
+// What a shape may need of the case besides its own entries.
+struct ShapeContext {
+    int dimension = 2;  // 2 | 3
+    // Files a shape reads (an STL surface's) are relative to it.
+    std::filesystem::path caseDirectory;
 };
 
 class Shape {
@@ -56,9 +65,9 @@ public:
     virtual bool alignedWith(const Lattice&) const { return true; }
 
     // Builds the shape of `dict` (the sub-dictionary `name` of `shapes`) by its `type`.
-    static std::unique_ptr<Shape> New(const std::string& name, const Dictionary& dict, int dimension);
-    using Constructor = Factory<Shape, const std::string&, const Dictionary&, int>;
-    static const Selector<Constructor::Function>& types();  // box | tank | polygon | cylinder
+    static std::unique_ptr<Shape> New(const std::string& name, const Dictionary& dict, const ShapeContext& context);
+    using Constructor = Factory<Shape, const std::string&, const Dictionary&, const ShapeContext&>;
+    static const Selector<Constructor::Function>& types();  // box | tank | polygon | cylinder | stl
     static const Selector<Role>& roles();                   // fluid | wall
 
 protected:

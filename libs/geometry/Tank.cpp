@@ -29,10 +29,10 @@ const Selector<bool>& topClosed()
 
 } // namespace
 
-Tank::Tank(const std::string& name, const Dictionary& dict, int dimension)
-    : Shape(name, dict, dimension, {"min", "max", "layers", "top", "sides"}),
-      dimension_(dimension),
-      inner_(readBounds(dict, dimension)),
+Tank::Tank(const std::string& name, const Dictionary& dict, const ShapeContext& context)
+    : Shape(name, dict, context.dimension, {"min", "max", "layers", "top", "sides"}),
+      dimension_(context.dimension),
+      inner_(readBounds(dict, context.dimension)),
       layers_(dict.get<int>("layers"))
 {
     if (role() != Role::wall) {

@@ -33,7 +33,7 @@ namespace mps::geometry {
 
 class Tank : public Shape {
 public:
-    Tank(const std::string& name, const Dictionary& dict, int dimension);
+    Tank(const std::string& name, const Dictionary& dict, const ShapeContext& context);
 
     const Bounds& inner() const { return inner_; }
     int layers() const { return layers_; }

@@ -15,10 +15,11 @@ namespace mps::test {
 
 using namespace mps::geometry;
 
-// A generateDict as a file named system/generateDict would hold it.
-inline GeneratedParticles generate(const std::string& text)
+// A generateDict as the file `fileName` would hold it (the case is the folder above its
+// folder, for shapes that read files).
+inline GeneratedParticles generate(const std::string& text, const std::string& fileName = "system/generateDict")
 {
-    return ParticleGenerator(Dictionary::parse(text, "system/generateDict")).generate();
+    return ParticleGenerator(Dictionary::parse(text, fileName)).generate();
 }
 
 inline std::string generateDict(double l0, int dimension, const std::string& shapes, const std::string& extra = "")

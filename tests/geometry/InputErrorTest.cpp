@@ -48,7 +48,7 @@ TEST_CASE("bad generateDicts give the file, line and entry", "[geometry][errors]
          "unknown keyword 'lo' in dictionary 'generateDict'"},
         {generateDict(0.1, 2, "column { type boxx; role fluid; min (0 0); max (0.4 0.3); }\n"), 5,
          "keyword 'type' in dictionary 'generateDict.shapes.column': unknown shape type 'boxx'; valid names: box "
-         "cylinder polygon tank; did you mean 'box'?"},
+         "cylinder polygon stl tank; did you mean 'box'?"},
         {generateDict(0.1, 2, fluidColumn + "wall { type box; role wal; min (0 0); max (0.4 0.3); }\n"), 6,
          "unknown role 'wal'; valid names: fluid wall; did you mean 'wall'?"},
         {generateDict(0.1, 2, "column { type box; role fluid; mins (0 0); max (0.4 0.3); }\n"), 0,

@@ -2,6 +2,7 @@
 // writing 0/ and constant/lattice, or reporting bad input and writing nothing.
 
 #include "GenerateHelpers.hpp"
+#include "StlFiles.hpp"
 #include "core/CaseLattice.hpp"
 #include "core/Case.hpp"
 #include "core/TimeFolder.hpp"
@@ -176,4 +177,78 @@ TEST_CASE("bad generateDicts: error with file and line, exit code 1, nothing wri
             CHECK_FALSE(fs::exists(root / "constant"));
         }
     }
+}
+
+namespace {
+
+// A 3D case: a closed tank, water in its lower half, and an icosphere of constant/geometry
+// (1280 facets, binary) in the water. The obstacle's `file` is on line 8.
+fs::path makeStlCase(const std::string& name)
+{
+    const fs::path root = scratch / name;
+    fs::remove_all(root);
+    fs::create_directories(root / "system");
+    std::ofstream(root / "system/generateDict")
+        << "l0 0.02;\n"
+           "dimension 3;\n"
+           "shapes\n"
+           "{\n"
+           "    tank { type tank; role wall; min (0 0 0); max (0.4 0.4 0.4); layers 2; top closed; }\n"
+           "    water { type box; role fluid; min (0 0 0); max (0.4 0.2 0.4); }\n"
+           "    ball { type stl; role wall; fill no; layers 2;\n"
+           "           file \"constant/geometry/ball.stl\"; scale 0.001; }\n"
+           "}\n";
+    writeBinaryStl(root / "constant/geometry/ball.stl", icosphereFacets(Vector(200, 150, 200), 80, 3));
+    return root;
+}
+
+} // namespace
+
+TEST_CASE("mpsGenerate fills an STL surface of constant/geometry", "[geometry][mpsGenerate][stl]")
+{
+    const fs::path root = makeStlCase("stl");
+    const Run run = runGenerate(root);
+    INFO(run.log);
+    REQUIRE(run.exitCode == 0);
+
+    const auto expected = ParticleGenerator(Dictionary::readFile(root / "system/generateDict")).generate();
+    REQUIRE(expected.shapes.size() == 3);
+    CHECK(expected.shapes[2].kept[1] > 0);  // the ball's wall layer
+    CHECK(expected.shapes[2].kept[2] > 0);  // and its dummy layer
+    const ParticleFields fields = readTimeFolder(Case(root), "0");
+    REQUIRE(fields.size() == expected.fields.size());
+    CHECK(fields.type() == expected.fields.type());
+    CHECK(fields.get<label>("shape") == expected.fields.get<label>("shape"));
+    CHECK(run.log.find("ball        stl") != std::string::npos);
+}
+
+TEST_CASE("a bad STL file: error with the file, exit code 1, nothing written", "[geometry][mpsGenerate][stl]")
+{
+    const fs::path root = makeStlCase("badStl");
+    REQUIRE(runGenerate(root).exitCode == 0);
+    const auto zeroBefore = snapshot(root / "0");
+    const auto latticeBefore = readText(root / "constant/lattice");
+    const fs::path file = root / "constant/geometry/ball.stl";
+
+    std::string message;
+    SECTION("open")
+    {
+        const auto cube = cubeFacets(Vector::Constant(100), Vector::Constant(200));
+        writeBinaryStl(file, {cube.begin() + 1, cube.end()});
+        message = "STL file '" + file.string() + "' is not closed: 3 edges belong to one triangle only";
+    }
+    SECTION("truncated")
+    {
+        fs::resize_file(file, fs::file_size(file) - 1);
+        message = "STL file '" + file.string() + "' is neither a binary STL file";
+    }
+    const Run run = runGenerate(root);
+    INFO(run.log);
+    CHECK(run.exitCode == 1);
+    CHECK(run.log.find("FATAL ERROR") != std::string::npos);
+    CHECK(run.log.find(message) != std::string::npos);
+    CHECK(run.log.find("system/generateDict at line 8.") != std::string::npos);
+    CHECK(run.log.find("vtk") == std::string::npos);  // VTK's output window kept quiet
+    CHECK(snapshot(root / "0") == zeroBefore);
+    CHECK(readText(root / "constant/lattice") == latticeBefore);
 }
