@@ -2,7 +2,8 @@
 // bit for bit:
 // with the default neighbour search (a Verlet list, rebuilt from scratch at the restart)
 // and the default method, with the stabilised set, with a time-dependent frame
-// acceleration, in binary and in ascii time folders, with either Courant speed, and in 3D.
+// acceleration, in binary and in ascii time folders, with either Courant speed, and in 3D;
+// and with the same runaway limit.
 
 #include "TankCase.hpp"
 
@@ -11,6 +12,13 @@
 using namespace mps;
 
 namespace {
+
+// The log line giving the runaway limits.
+std::string runawayLine(const std::string& log)
+{
+    const auto start = log.find("Runaway limits:");
+    return start == std::string::npos ? "" : log.substr(start, log.find('\n', start) - start);
+}
 
 // Runs `files` once to 0.06 s and once to 0.03 s, then on to 0.06 s from the written
 // 0.03 folder, and compares the two states at 0.06 s.
@@ -36,6 +44,9 @@ void checkRestart(const std::string& run, test::CaseFiles files, const ParticleF
     INFO(second.log);
     REQUIRE(second.exitCode == 0);
     CHECK(second.log.find("Starting from time 0.03") != std::string::npos);
+    // The default runaway limit is the one of the start at rest, not one from the moving
+    // state of the restart.
+    CHECK(runawayLine(second.log) == runawayLine(uninterrupted.log));
 
     const ParticleFields a = readTimeFolder(Case(once), "0.06");
     const ParticleFields b = readTimeFolder(Case(split), "0.06");

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace mps::numerics {
@@ -135,8 +136,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
     domain_ = schemes_.domain ? *schemes_.domain : Domain::around(lattice_);
 
     readStartState();
-    runaway_ = RunawayLimits::read(solution, defaultMaxSpeed(models_->bodyForce(runTime_.value()),
-                                                             domain_.bounds.max - domain_.bounds.min, maxFluidSpeed()));
+    runaway_ = RunawayLimits::read(solution, defaultMaxSpeed_);
 
     NeighbourSearchSettings searchSettings;
     searchSettings.dimension = lattice_.dimension;
@@ -174,6 +174,16 @@ void MpsSolver::readStartState()
     wallAcceleration_ = uniform.getOrDefault<Vector>("wallAcceleration", Vector::Zero());
     removed_ = uniform.getOrDefault<label>("removedParticles", 0);
     outflow_ = uniform.getOrDefault<label>("outflowParticles", 0);
+    // From the state the run first started from, kept in every time folder: a restart from
+    // a splash must not raise the limit, or it would keep particles the uninterrupted run removes.
+    // 0 stands for no limit (infinity cannot be written).
+    if (uniform.found("defaultMaxSpeed")) {
+        const scalar kept = uniform.get<scalar>("defaultMaxSpeed");
+        defaultMaxSpeed_ = kept > 0 ? kept : std::numeric_limits<scalar>::infinity();
+    } else {
+        defaultMaxSpeed_ = defaultMaxSpeed(models_->bodyForce(runTime_.value()),
+                                           domain_.bounds.max - domain_.bounds.min, maxFluidSpeed());
+    }
 
     particles_.add<label>(freeSurfaceField, 0);
     if (schemes_.densityErrorCompensation) {
@@ -603,6 +613,7 @@ void MpsSolver::write()
         uniform.set<Vector>("wallAcceleration", wallAcceleration_);
         uniform.set<label>("removedParticles", removed_);
         uniform.set<label>("outflowParticles", outflow_);
+        uniform.set<scalar>("defaultMaxSpeed", std::isfinite(defaultMaxSpeed_) ? defaultMaxSpeed_ : 0);
         const ControlDict& control = runTime_.control();
         writeTimeFolder(case_, name, particles_, uniform,
                         TimeFolderWriteOptions{control.writeFormat, control.writePrecision});

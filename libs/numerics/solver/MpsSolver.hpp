@@ -123,6 +123,7 @@ private:
     scalar rho_ = 0;
     PressureSolverSettings pressureSettings_;
     RunawayLimits runaway_;
+    scalar defaultMaxSpeed_ = 0;  // the runaway speed limit unless mpsSolution sets one (RunawayLimits.hpp)
     int threads_ = 1;
     std::unique_ptr<WallTreatment> walls_;
     std::unique_ptr<PressureSolver> pressureSolver_;

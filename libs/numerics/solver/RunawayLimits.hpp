@@ -7,8 +7,10 @@
 //     step where it happens, so a diverging run (too large a time step, say) stops with a
 //     report instead of writing time folders of particles flying off at thousands of m/s.
 //     maxSpeed defaults to 10 sqrt(2 |g| h) + 10 max|U_0|, h the domain's extent along g and
-//     U_0 the start velocities: ten times the fastest a particle can fall or be launched;
-//     without a body force and at rest there is no default speed limit.
+//     U_0 the velocities the run first started from: ten times the fastest a particle can
+//     fall or be launched; without a body force and at rest there is no default speed
+//     limit. The default is kept in each time folder's uniform/time (defaultMaxSpeed, 0
+//     for no limit), so a restart applies the uninterrupted run's limit.
 //
 // Usage (system/mpsSolution)
 //     runaway { maxSpeed 40; maxLostFraction 0.1; }   // both optional
