@@ -1,7 +1,7 @@
 """The tutorials run to completion on copies with a shorter end time and a coarser l0, each
-showing its key physics: hydrostatic pressure (in 2D and 3D), the impact at P1, a surge
-front that only advances, and sloshing at the forcing period. The runs go to a temporary
-folder."""
+showing its key physics: hydrostatic pressure (in 2D and 3D), the impact at P1 (in 2D and
+3D), a surge front that only advances, and sloshing at the forcing period. The runs go to a
+temporary folder."""
 
 import math
 import os
@@ -11,6 +11,8 @@ import unittest
 
 import caseMetrics
 import metrics
+import readers
+import reference
 import variants
 
 
@@ -62,6 +64,21 @@ class Tutorials(unittest.TestCase):
         # The surge reaches the wall near the measured first rise, with a positive peak.
         self.assertLess(abs(m["riseError"]), 0.4)
         self.assertGreater(m["peaks"][1], 0.5)
+
+    def test_dam_break3D_impact_at_P1(self):
+        # 3D at l0 = 0.025 (1728 fluid particles, 6 across the tank's width) to t* = 3.4: the
+        # surge reaches the sensors on the downstream wall's centre line near the measured
+        # first rise, with a positive peak and nothing lost; the wave gauge at x = 0.3 m, a
+        # vertical line at (x, z), reads the column's height H (within l0/2) before the
+        # rarefaction wave reaches it (t = 0.3 m / sqrt(g H) = 0.17 s).
+        l0 = 0.025
+        folder = variants.run("damBreak3D", l0=l0, end_time=0.6)
+        m = caseMetrics.damBreak(folder)
+        self.assertLess(abs(m["riseError"]), 0.4)
+        self.assertGreater(m["peaks"][1], 0.5)
+        self.assertEqual(readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))["removed"], 0)
+        _t, (h1, *_others) = readers.sampler_series(folder, "gauges", "height")
+        self.assertLess(abs(h1[0] - reference.LOBOVSKY_H), l0 / 2)
 
     def test_martin_moyce_front_advances(self):
         folder = variants.run("damBreakMartinMoyce", l0=0.01, end_time=0.15)
