@@ -78,12 +78,13 @@ std::filesystem::path freshFolder(const std::string& name)
 }
 
 Case writeCase(const std::filesystem::path& root, scalar l0, const Vector& boundsMin,
-               const Vector& boundsMax, const std::string& functions)
+               const Vector& boundsMax, const std::string& functions, int dimension)
 {
     std::filesystem::create_directories(root / "system");
     std::filesystem::create_directories(root / "constant");
     CaseLattice lattice;
     lattice.l0 = l0;
+    lattice.dimension = dimension;
     lattice.bounds = {boundsMin, boundsMax};
     lattice.write(Case(root));
     std::ofstream(root / "system" / "controlDict")

@@ -28,10 +28,11 @@ ParticleFields hydrostaticTank(scalar l0, scalar width, scalar depth);
 // A fresh empty folder under the system's temporary directory.
 std::filesystem::path freshFolder(const std::string& name);
 
-// A case folder with constant/lattice (2D, the given bounds) and a system/controlDict whose
-// `functions` dictionary is `functions` (OpenFOAM syntax, without the braces).
+// A case folder with constant/lattice (the given bounds, 2D unless told) and a
+// system/controlDict whose `functions` dictionary is `functions` (OpenFOAM syntax, without
+// the braces).
 Case writeCase(const std::filesystem::path& root, scalar l0, const Vector& boundsMin,
-               const Vector& boundsMax, const std::string& functions);
+               const Vector& boundsMax, const std::string& functions, int dimension = 2);
 
 // Writes a time folder with uniform/time { value; }.
 void writeState(const Case& simulationCase, scalar time, const ParticleFields& particles);

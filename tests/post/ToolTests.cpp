@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdint>
 
 using namespace mps;
@@ -203,4 +204,66 @@ TEST_CASE("mpsFreeSurface marks the surface, writes its outline and the surge fr
 
     CHECK(test::runTool("mpsFreeSurface", "-case " + root.string() + " -method nearest", log) == 1);
     CHECK_THAT(log, Catch::Contains("option -method: unknown free-surface scheme 'nearest'; valid names: coveredCircle numberDensity"));
+}
+
+
+TEST_CASE("mpsFreeSurface in 3D marks the outer layer of a cube and writes its surface points", "[post][tools][3D]")
+{
+    const auto root = test::freshFolder("freeSurface3D");
+    const scalar side = 0.1;
+    const Case simulationCase =
+        test::writeCase(root, l0, Vector(-0.03, -0.03, -0.03), Vector(0.13, 0.13, 0.13), "", 3);
+    // A cube of water standing on a wall slab three layers deep.
+    ParticleFields cube;
+    const auto cells = std::lround(side / l0);
+    for (long i = 0; i < cells; ++i) {
+        for (long k = 0; k < cells; ++k) {
+            const scalar x = (i + 0.5) * l0;
+            const scalar z = (k + 0.5) * l0;
+            for (long j = 0; j < cells; ++j) {
+                test::addParticle(cube, Vector(x, (j + 0.5) * l0, z), ParticleType::fluid);
+            }
+            for (long layer = 1; layer <= 3; ++layer) {
+                test::addParticle(cube, Vector(x, (0.5 - layer) * l0, z),
+                                  layer == 1 ? ParticleType::wall : ParticleType::dummy);
+            }
+        }
+    }
+    test::writeState(simulationCase, 0, cube);
+
+    std::string log;
+    REQUIRE(test::runTool("mpsFreeSurface", "-case " + root.string(), log) == 0);
+    CHECK_THAT(log, !Catch::Contains("outline chains"));  // a 3D surface is not a chain
+
+    // The covered sphere flags the top layer and the four free sides, and nothing deeper
+    // than one layer in.
+    const auto particles = readTimeFolder(simulationCase, "0");
+    const auto& flags = particles.get<label>("freeSurface_coveredCircle");
+    std::size_t surface = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const Vector& x = particles.position()[i];
+        const auto nearFace = [&](scalar depth) {
+            return x.y() > side - depth || x.x() < depth || x.x() > side - depth || x.z() < depth ||
+                   x.z() > side - depth;
+        };
+        if (!particles.isFluid(i)) {
+            CHECK(flags[i] == 0);
+        } else if (nearFace(l0)) {
+            CHECK(flags[i] == 1);
+        } else if (!nearFace(2 * l0)) {
+            CHECK(flags[i] == 0);
+        }
+        surface += flags[i];
+    }
+
+    // Every surface particle is a point of its own in the outline, as a VTK vertex.
+    const auto csv = test::readLines(root / "postProcessing/freeSurface/0/outline.csv");
+    CHECK(csv.size() == surface + 1);
+    const auto vtp = test::readText(root / "postProcessing/freeSurface/0/outline.vtp");
+    CHECK_THAT(vtp, Catch::Contains("NumberOfVerts=\"" + std::to_string(surface) + "\" NumberOfLines=\"0\""));
+
+    // The front is the cube's far face, the height its top.
+    const auto front = test::readLines(root / "postProcessing/freeSurface/0/surgeFront");
+    REQUIRE(front.size() == 3);
+    CHECK(front[2] == "0             0.1           0.1          ");
 }

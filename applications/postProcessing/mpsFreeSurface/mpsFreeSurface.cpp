@@ -102,9 +102,11 @@ int main(int argc, char* argv[])
             const auto front = mps::post::measureSurgeFront(particles, frontSettings);
             frontFile->writeRow(value, std::vector<mps::scalar>{front.front, front.height});
 
-            mps::logInfo("Time = " + time.name + ": " + std::to_string(surfaceCount) +
-                         " free-surface particles, " + std::to_string(outline.chains.size()) +
-                         " outline chains, front " + std::to_string(front.front) + " m, height " +
+            // In 3D the outline is the surface particles themselves (post/SurfaceOutline.hpp).
+            const std::string outlineNote =
+                lattice.dimension == 2 ? ", " + std::to_string(outline.chains.size()) + " outline chains" : "";
+            mps::logInfo("Time = " + time.name + ": " + std::to_string(surfaceCount) + " free-surface particles" +
+                         outlineNote + ", front " + std::to_string(front.front) + " m, height " +
                          std::to_string(front.height) + " m");
         }
         mps::post::writeOutlineSeries(output);
