@@ -1,6 +1,7 @@
 // Violent unforced flows (tutorials/stability damBreak to t sqrt(g/H) = 10 and wedge to 5,
-// at half their resolution): the surge hits the far wall, runs up and overturns; in the
-// wedge case it first meets a sharp obstacle. Bounds: a stable run, no particle lost, no
+// at half their resolution; damBreak3D, the same in 3D, through the impact and the run-up):
+// the surge hits the far wall, runs up and overturns; in the wedge case it first meets a
+// sharp obstacle. Bounds: a stable run, no particle lost, no
 // energy gain, and no particle faster than 2 sqrt(2 g H): the front moves at 2 sqrt(g H)
 // (Ritter's solution) = 1.41 sqrt(2 g H), a particle falling from the top of the column
 // gains sqrt(2 g H), and the factor 2 leaves room for the jets of the impact.
@@ -23,6 +24,14 @@ namespace {
 const test::StabilityRun& damBreak(const std::string& settings = "")
 {
     return test::stabilityRun("damBreak", {"-coarsen", "2", "-time", "1"}, settings);
+}
+
+// 3D at l0 = 0.025 (6 particles across the tank's 0.15 m): the defaults through the impact
+// (0.525 s), the stabilised set through the run-up (0.7 s), to keep CI within its time.
+const test::StabilityRun& damBreak3D(const std::string& settings = "")
+{
+    return test::stabilityRun("damBreak3D", {"-coarsen", "2", "-time", settings.empty() ? "0.3" : "0.4"},
+                              settings);
 }
 
 const test::StabilityRun& wedge(const std::string& settings = "")
@@ -91,4 +100,22 @@ TEST_CASE("dam break over a wedge, stabilised set: bounded speed (open target)",
           "[stability][wedge][stabilised][!mayfail]")
 {
     test::checkSpeedBound(wedge("stabilised"), 2);
+}
+
+TEST_CASE("3D dam break: a stable run through the impact", "[stability][damBreak3D][3D]")
+{
+    test::checkStableRun(damBreak3D());
+}
+
+TEST_CASE("3D dam break: nothing lost, no energy gain, bounded speed (open target)",
+          "[stability][damBreak3D][3D][!mayfail]")
+{
+    checkAllBounds(damBreak3D());
+}
+
+TEST_CASE("3D dam break, stabilised set: stable, nothing lost, no energy gain, bounded speed",
+          "[stability][damBreak3D][3D][stabilised]")
+{
+    test::checkStableRun(damBreak3D("stabilised"));
+    checkAllBounds(damBreak3D("stabilised"));
 }

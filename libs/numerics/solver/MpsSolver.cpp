@@ -136,6 +136,9 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
     domain_ = schemes_.domain ? *schemes_.domain : Domain::around(lattice_);
 
     readStartState();
+    if (schemes_.domain) {
+        checkDomainHoldsFluid();
+    }
     runaway_ = RunawayLimits::read(solution, defaultMaxSpeed_);
 
     NeighbourSearchSettings searchSettings;
@@ -151,6 +154,23 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
 }
 
 MpsSolver::~MpsSolver() = default;
+
+// A domain that leaves out fluid of the start (a 2D domain given to a 3D case, say) would
+// remove it in the first step and stop the run as blown up.
+void MpsSolver::checkDomainHoldsFluid() const
+{
+    const auto& x = particles_.position();
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (particles_.isFluid(i) && !domain_.contains(x[i], kernel_.dimension)) {
+            std::ostringstream s;
+            s << "the domain " << vectorText(domain_.bounds.min) << " to " << vectorText(domain_.bounds.max)
+              << " leaves out fluid particle " << i << " at " << vectorText(x[i]) << " of time "
+              << runTime_.startTimeName() << "; it must hold every fluid particle of the start, in all "
+              << kernel_.dimension << " dimensions";
+            throw case_.readSystem("mpsSchemes").subDict("domain").error("max", s.str());
+        }
+    }
+}
 
 void MpsSolver::readStartState()
 {

@@ -80,6 +80,7 @@ public:
 
 private:
     void readStartState();
+    void checkDomainHoldsFluid() const;
     void logSetup();
     void logSummary(const RunSummary& summary);
     // The speed of the Courant number (courantSpeed of system/controlDict).
