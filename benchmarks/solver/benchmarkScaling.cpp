@@ -1,7 +1,8 @@
 // Description
 //     benchmarkScaling: how the cost of a step grows with the particle count. The paper's
 //     dam break (a 0.6 x 0.3 m column in a 1.61 x 0.6 m tank, one wall and two dummy layers)
-//     at 10^4 fluid particles and up by factors of about 3, each run for the same number of
+//     at 10^4 fluid particles and up by factors of about 3 (with -dimension 3: across the
+//     experiment's 0.15 m width at l0 = 0.02, 0.01, 0.005 m, ...), each run for the same number of
 //     fixed steps from rest with the solver's defaults (or the schemes and pressure solver
 //     given), one run per size in one process.
 //     Per size: all particles, microseconds per particle-step (all particles, wall time),
@@ -11,7 +12,8 @@
 //     is that size's).
 //
 // Usage
-//     benchmarkScaling [-maxParticles 1000000] [-steps 10] [-schemes ENTRIES] [-pressure ENTRIES]
+//     benchmarkScaling [-maxParticles 1000000] [-steps 10] [-dimension 2|3] [-schemes ENTRIES] [-pressure ENTRIES]
+//     benchmarkScaling -dimension 3 -maxParticles 216000      (3D at l0 = 0.02, 0.01 and 0.005 m)
 //     benchmarkScaling -schemes "wallBoundary dummyParticles;" -pressure "solver PCG; preconditioner BoomerAMG;"
 //         ENTRIES: system/mpsSchemes entries, and entries of system/mpsSolution's pressure
 //     OMP_NUM_THREADS=1 benchmarkScaling ...     (every core by default, as mpsSolve)
@@ -28,6 +30,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -61,17 +64,35 @@ struct Size {
     std::size_t particles = 0;
 };
 
-// The dam break with about `fluidParticles` fluid particles (rows x 2 rows).
-Size damBreak(double fluidParticles)
+// The dam break with `rows` fluid rows (H = 0.3 m over rows l0) and 2 rows columns; in
+// 3D across Lobovsky's 0.15 m wide tank, rows / 2 deep.
+Size damBreak(int rows, int dimension)
 {
     Size size;
-    const int rows = std::max(4, static_cast<int>(std::lround(std::sqrt(fluidParticles / 2))));
     size.spec.l0 = 0.3 / rows;
     size.spec.fluidRows = rows;
     size.spec.fluidColumns = 2 * rows;
     size.spec.tankRows = 2 * rows;
     size.spec.tankColumns = static_cast<int>(std::lround(1.61 / size.spec.l0));
+    size.spec.tankDepth = dimension == 3 ? rows / 2 : 0;
     return size;
+}
+
+// The sizes: in 2D about 10^4 fluid particles and up by factors of about 3; in 3D l0 = 0.02,
+// 0.01, 0.005 m, ... (3375, 27 000, 216 000 fluid particles), each 8 times the last.
+std::vector<int> sizeRows(int dimension, long maxFluidParticles)
+{
+    std::vector<int> rows;
+    if (dimension == 3) {
+        for (int r = 15; static_cast<double>(r) * r * r <= maxFluidParticles * 1.0001; r *= 2) {  // r x 2r x r/2
+            rows.push_back(r);
+        }
+        return rows;
+    }
+    for (double fluid = 1e4; fluid <= maxFluidParticles * 1.0001; fluid *= std::sqrt(10.0)) {
+        rows.push_back(std::max(4, static_cast<int>(std::lround(std::sqrt(fluid / 2)))));
+    }
+    return rows;
 }
 
 // The value after option argv[a]; a is moved onto it.
@@ -102,6 +123,7 @@ int main(int argc, char* argv[])
     try {
         long maxParticles = 1000000;
         long steps = 10;
+        int dimension = 2;
         std::string schemes;
         std::string pressure;
         for (int a = 1; a < argc; ++a) {
@@ -110,28 +132,34 @@ int main(int argc, char* argv[])
                 maxParticles = positiveOption(a, argc, argv);
             } else if (option == "-steps") {
                 steps = positiveOption(a, argc, argv);
+            } else if (option == "-dimension") {
+                const std::string value = optionValue(a, argc, argv);
+                if (value != "2" && value != "3") {
+                    throw std::runtime_error("option -dimension: expected 2 or 3, not '" + value + "'");
+                }
+                dimension = std::stoi(value);
             } else if (option == "-schemes") {
                 schemes = optionValue(a, argc, argv);
             } else if (option == "-pressure") {
                 pressure = optionValue(a, argc, argv);
             } else if (option == "-h" || option == "-help" || option == "--help") {
-                std::cout << "Usage: benchmarkScaling [-maxParticles 1000000] [-steps 10] [-schemes ENTRIES] "
-                             "[-pressure ENTRIES]\n";
+                std::cout << "Usage: benchmarkScaling [-maxParticles 1000000] [-steps 10] [-dimension 2|3] "
+                             "[-schemes ENTRIES] [-pressure ENTRIES]\n";
                 return 0;
             } else {
                 throw std::runtime_error("unknown option '" + option + "'; valid: -maxParticles N, -steps N, "
-                                         "-schemes ENTRIES, -pressure ENTRIES");
+                                         "-dimension 2|3, -schemes ENTRIES, -pressure ENTRIES");
             }
         }
         const double baseline = peakResidentBytes();
-        std::cout << "dam break from rest, " << steps << " fixed steps per size, the solver's defaults"
+        std::cout << dimension << "D dam break from rest, " << steps << " fixed steps per size, the solver's defaults"
                   << (schemes.empty() ? "" : ", mpsSchemes { " + schemes + " }")
                   << (pressure.empty() ? "" : ", pressure { " + pressure + " }") << "\n\n"
                   << "fluid particles  all particles        l0  us/particle-step  / smallest  "
                      "iterations  bytes/particle\n";
         double smallest = 0;
-        for (double fluid = 1e4; fluid <= maxParticles * 1.0001; fluid *= std::sqrt(10.0)) {
-            Size size = damBreak(fluid);
+        for (const int rows : sizeRows(dimension, maxParticles)) {
+            Size size = damBreak(rows, dimension);
             const mps::ParticleFields fields = mps::test::makeTank(size.spec);
             size.particles = fields.size();
             // A fixed step of a tenth of l0 over the column's fall speed: the same Courant
@@ -157,7 +185,9 @@ int main(int argc, char* argv[])
             const double perParticleStep =
                 1e6 * summary.wallTime / (static_cast<double>(size.particles) * static_cast<double>(summary.steps));
             smallest = smallest > 0 ? smallest : perParticleStep;
-            std::cout << std::setw(15) << size.spec.fluidRows * size.spec.fluidColumns << std::setw(15)
+            const long fluidParticles = static_cast<long>(size.spec.fluidRows) * size.spec.fluidColumns *
+                                        std::max(1, size.spec.tankDepth);
+            std::cout << std::setw(15) << fluidParticles << std::setw(15)
                       << size.particles << std::setw(10) << std::setprecision(3) << size.spec.l0 << std::fixed
                       << std::setprecision(3) << std::setw(18) << perParticleStep << std::setw(12)
                       << perParticleStep / smallest << std::setprecision(1) << std::setw(12)
