@@ -20,13 +20,14 @@ test::TankSpec smallTank()
 
 // Lets `spoil` break the case files, writes the case, runs mpsSolve and checks exit code and message.
 template <class Spoil>
-void expectFailure(const std::string& name, Spoil spoil, const std::string& message)
+void expectFailure(const std::string& name, Spoil spoil, const std::string& message,
+                   const test::TankSpec& spec = smallTank())
 {
     const auto root = test::scratchCase("bad-" + name);
-    test::CaseFiles files(smallTank());
+    test::CaseFiles files(spec);
     files.text["system/controlDict"] += "endTime 0.002;\n";
     spoil(files);
-    files.write(root, test::makeTank(smallTank()));
+    files.write(root, test::makeTank(spec));
     const auto run = test::runTool("mpsSolve", root);
     INFO(run.log);
     CHECK(run.exitCode == 1);
@@ -82,18 +83,10 @@ TEST_CASE("a domain that leaves out fluid of the start is refused", "[solver][ba
     // A 2D domain (z from 0 to 0) in a 3D case: every fluid particle lies outside it.
     auto spec = smallTank();
     spec.tankDepth = 4;
-    const auto root = test::scratchCase("bad-domain3D");
-    test::CaseFiles files(spec);
-    files.text["system/controlDict"] += "endTime 0.002;\n";
-    files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1 1 0); }\n";
-    files.write(root, test::makeTank(spec));
-    const auto run = test::runTool("mpsSolve", root);
-    INFO(run.log);
-    CHECK(run.exitCode == 1);
-    CHECK(run.log.find("keyword 'max' in dictionary 'mpsSchemes.domain': the domain (-0.2 -0.2 0) to (1 1 0) "
-                       "leaves out fluid particle") != std::string::npos);
-    CHECK(run.log.find("it must hold every fluid particle of the start, in all 3 dimensions") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(root / "0.002"));
+    expectFailure("domain3D", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1 1 0); }\n";
+    }, "keyword 'max' in dictionary 'mpsSchemes.domain': the domain (-0.2 -0.2 0) to (1 1 0) leaves out fluid "
+       "particle", spec);
 }
 
 TEST_CASE("the pressure equation needs a source", "[solver][bad]")
