@@ -58,7 +58,9 @@ Time::Time(const Case& simulationCase, const ControlDict& control) : case_(simul
 
 bool Time::run() const
 {
-    return value_ < control_.endTime - endTolerance();
+    // A state under the end time's name is the end, also when timePrecision rounds that
+    // name below endTime: stepping on would write the same folder again and again.
+    return value_ < control_.endTime - endTolerance() && timeName() != control_.timeName(control_.endTime);
 }
 
 void Time::adjustDeltaT(scalar speed, scalar l0)

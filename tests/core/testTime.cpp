@@ -137,6 +137,34 @@ TEST_CASE("a written time is the value of its folder name", "[Time]")
     CHECK(runTime.fractionDone() == Approx(0.75));
 }
 
+TEST_CASE("an end time that its folder name rounds ends the run there", "[Time]")
+{
+    // endTime with 17 digits, timePrecision 6: the end's folder is "0.0011335", below
+    // endTime. The run ends there after its 6 equal steps instead of stepping on in ever
+    // smaller steps, each writing that folder again.
+    const test::ScratchFolder scratch("time-rounded-end");
+    const Case simulationCase = caseWith(scratch, {{"0", 0}});
+    Time runTime(simulationCase, controlOf("deltaT 0.00020609140284562414;\nendTime 0.0011335027156509328;\n"
+                                           "writeControl adjustableRunTime;\nwriteInterval 1e9;\n"
+                                           "timePrecision 6;\n"));
+    std::vector<std::string> names;
+    for (int step = 0; runTime.run() && step < 100; ++step) {  // bounded: the fault never ended
+        runTime.adjustDeltaT(0, 1);
+        ++runTime;
+        if (runTime.writeTime()) {
+            runTime.write([&](const std::string& name) { names.push_back(name); });
+        }
+    }
+    CHECK(names == std::vector<std::string>{"0.0011335"});
+    CHECK(runTime.timeIndex() == 6);
+    CHECK_FALSE(runTime.run());
+    // A restart from that folder has nothing to do.
+    const test::ScratchFolder restart("time-rounded-end-restart");
+    const Case restarted = caseWith(restart, {{"0", 0}, {"0.0011335", 6}});
+    CHECK_FALSE(Time(restarted, controlOf("deltaT 0.0002;\nendTime 0.0011335027156509328;\nwriteControl timeStep;\n"
+                                          "writeInterval 1;\ntimePrecision 6;\n")).run());
+}
+
 TEST_CASE("purgeWrite keeps the last folders the run wrote, never the start", "[Time]")
 {
     const test::ScratchFolder scratch("time-purge");
