@@ -53,6 +53,37 @@ TEST_CASE("Spray above an air gap does not raise the connected gauge reading", "
     CHECK(touching[0] == Approx(depth + 4 * l0).epsilon(1e-12));
 }
 
+TEST_CASE("In 3D a gauge is the vertical line at its (x, z)", "[post][gauges][3D]")
+{
+    // A bed 0.2 m x 0.2 m: water 0.1 m deep for z < 0.1 and 0.05 m deep beyond, on a wall
+    // layer. Gauges at the same x on either side of the step in z must read each side's depth.
+    ParticleFields particles;
+    const long cells = 20;
+    for (long i = 0; i < cells; ++i) {
+        for (long k = 0; k < cells; ++k) {
+            const scalar x = (i + 0.5) * l0;
+            const scalar z = (k + 0.5) * l0;
+            test::addParticle(particles, Vector(x, -0.5 * l0, z), ParticleType::wall);
+            const long rows = z < 0.1 ? 10 : 5;
+            for (long j = 0; j < rows; ++j) {
+                test::addParticle(particles, Vector(x, (j + 0.5) * l0, z), ParticleType::fluid);
+            }
+        }
+    }
+    const std::vector<Vector> locations{{0.1, 0, 0.05}, {0.1, 0, 0.15}, {0.1, 0, 0.1}};
+    for (const auto method : {GaugeMethod::connected, GaugeMethod::numberDensity}) {
+        INFO(gaugeMethods().nameOf(method));
+        auto settings = WaveGaugeSettings::defaults(3, l0);
+        settings.method = method;
+        const auto heights = WaveGaugeSampler(locations, settings).heights(particles);
+        CHECK(std::abs(heights[0] - 0.1) <= l0 / 2);
+        CHECK(std::abs(heights[1] - 0.05) <= l0 / 2);
+        // On the step itself the line lies between the two depths.
+        CHECK(heights[2] >= 0.05 - l0 / 2);
+        CHECK(heights[2] <= 0.1 + l0 / 2);
+    }
+}
+
 TEST_CASE("A gauge over a dry bed reads 0", "[post][gauges]")
 {
     ParticleFields particles;
