@@ -1,18 +1,20 @@
 """Readers for the files the validation scripts compare: OpenFOAM-style sampler output
-written by mpsSolve/mpsProbes (postProcessing/<name>/<startTime>/<field>), and the
-reference data in etc/data (two columns, '#' comment lines)."""
+written by mpsSolve/mpsProbes (postProcessing/<name>/<startTime>/<field>), the tools'
+logs, and the reference data in etc/data (columns after '#' comment lines or a text
+header)."""
 
 import os
 import re
 
 
-def read_columns(path):
-    """Whitespace-separated numeric columns, '#' lines skipped; returns a list of columns."""
+def read_columns(path, header_lines=0):
+    """Whitespace-separated numeric columns, '#' lines and the first `header_lines` lines
+    (a text header) skipped; returns a list of columns."""
     columns = None
     with open(path) as stream:
         for number, line in enumerate(stream, 1):
             text = line.strip()
-            if not text or text.startswith("#"):
+            if number <= header_lines or not text or text.startswith("#"):
                 continue
             try:
                 values = [float(word) for word in text.split()]
@@ -127,6 +129,57 @@ def martin_moyce_front(name="pysph_mm_n2eq2_a2.25in_fig3.dat"):
     """Measured surge front Z = z/a against T = t sqrt(2g/a), n^2 = 2 (data README)."""
     t, z = read_columns(os.path.join(data_dir(), "martin_moyce1952", name))
     return t, z
+
+
+# The MARIN record labels its height columns H1-H4, but the first and the third are the
+# gauges at x = 1.488 m (H3) and 0.496 m (H1) (data README): gauge -> column.
+MARIN_GAUGE_COLUMNS = {1: 3, 2: 2, 3: 1, 4: 4}
+
+
+def marin_wave_gauges():
+    """Measured water depth (m) at the MARIN gauges H1-H4 against t (s): (t, {gauge: depths})."""
+    columns = read_columns(os.path.join(data_dir(), "marin2005", "waveGauges.dat"), header_lines=1)
+    return columns[0], {gauge: columns[column] for gauge, column in MARIN_GAUGE_COLUMNS.items()}
+
+
+def kleefsman_pressure(sensor):
+    """Measured P* = p/(rho g H) against t* = t sqrt(g/H) at the box's sensor P1 or P3
+    (Kleefsman et al. 2005, digitised by pysph: the only two with public positions)."""
+    if sensor not in (1, 3):
+        raise KeyError("no measured pressure for sensor P%s: the data has P1 and P3" % sensor)
+    t, p = read_columns(os.path.join(data_dir(), "marin2005", "pysph_kleefsman2005_p%d.dat" % sensor))
+    return t, p
+
+
+def read_generator_log(path):
+    """What log.mpsGenerate says it made: per shape (`<index> <name> <type> <role>  fluid N,
+    wall N, dummy N [(M of its K sites taken by other shapes)]`) the particles it kept and
+    the sites others took, {"shapes": {name: {"type", "role", "fluid", "wall", "dummy",
+    "taken"}}}, and the particles written (`Particles: N (fluid N, wall N, dummy N)`) as
+    "particles", "fluid", "wall", "dummy"."""
+    shape_line = re.compile(r"^\s+\d+\s+(\S+)\s+(\S+)\s+(\S+)\s+fluid (\d+), wall (\d+), dummy (\d+)"
+                            r"(?: \((\d+) of its \d+ sites taken by other shapes\))?\s*$")
+    total_line = re.compile(r"^Particles: (\d+) \(fluid (\d+), wall (\d+), dummy (\d+)\)")
+    result = {"shapes": {}}
+    in_shapes = False
+    with open(path) as stream:
+        for line in stream:
+            shape, total = shape_line.match(line), total_line.match(line)
+            if line.startswith("Shapes ("):
+                in_shapes = True
+            elif in_shapes and shape:
+                name, kind, role, fluid, wall, dummy, taken = shape.groups()
+                result["shapes"][name] = {"type": kind, "role": role, "fluid": int(fluid),
+                                          "wall": int(wall), "dummy": int(dummy),
+                                          "taken": int(taken or 0)}
+            else:
+                in_shapes = False
+                if total:
+                    result.update(zip(("particles", "fluid", "wall", "dummy"), map(int, total.groups())))
+    if not result["shapes"] or "particles" not in result:
+        raise ValueError("%s: no per-shape counts or no 'Particles: ...' line: did mpsGenerate "
+                         "finish?" % path)
+    return result
 
 
 def read_solver_log(path):
