@@ -1,7 +1,7 @@
 """The tutorials run to completion on copies with a shorter end time and a coarser l0, each
 showing its key physics: hydrostatic pressure (in 2D and 3D), the impact at P1 (in 2D and
-3D), a surge front that only advances, and sloshing at the forcing period. The runs go to a
-temporary folder."""
+3D), a surge front that only advances, sloshing at the forcing period, and a surge that
+hits a box read from an STL file. The runs go to a temporary folder."""
 
 import math
 import os
@@ -10,6 +10,7 @@ import tempfile
 import unittest
 
 import caseMetrics
+import caseRunner
 import metrics
 import readers
 import reference
@@ -80,6 +81,46 @@ class Tutorials(unittest.TestCase):
         _t, (h1, *_others) = readers.sampler_series(folder, "gauges", "height")
         self.assertLess(abs(h1[0] - reference.LOBOVSKY_H), l0 / 2)
 
+    def test_dam_break_obstacle3D_band_of_the_stl_box(self):
+        # At the tutorial's l0 the generator puts the box's band (fill no, 3 layers) on the
+        # lattice sites counted here from the box's faces, the column on the sites inside
+        # it, and no shape takes another's sites: the band stands on the bed's layers.
+        l0 = variants.tutorial_l0("damBreakObstacle3D")
+        folder = caseRunner.run_case(variants.tutorial_dir("damBreakObstacle3D"),
+                                     variants.run_folder("damBreakObstacle3D", l0, "generate"),
+                                     {}, tools=("mpsGenerate",))
+        log = readers.read_generator_log(os.path.join(folder, "log.mpsGenerate"))
+        obstacle = log["shapes"]["obstacle"]
+        self.assertEqual(obstacle["type"], "stl")
+        self.assertEqual((obstacle["wall"], obstacle["dummy"]), box_band(*reference.MARIN_BOX, l0, 3))
+        length, _height, width = reference.MARIN_TANK
+        column = ((reference.MARIN_COLUMN_X, 0, 0), (length, reference.MARIN_H, width))
+        self.assertEqual(log["shapes"]["column"]["fluid"], len(box_sites(*column, l0)))
+        self.assertEqual([shape["taken"] for shape in log["shapes"].values()], [0, 0, 0])
+
+    def test_dam_break_obstacle3D_surge_hits_the_box(self):
+        # l0 = 0.0625 (2880 fluid particles, the box 2 x 3 x 6 wall particles) to 0.55 s.
+        l0 = 0.0625
+        end = 0.55
+        folder = variants.run("damBreakObstacle3D", l0=l0, end_time=end)
+        self.assertEqual(readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))["removed"], 0)
+        m = caseMetrics.damBreakObstacle(folder)
+        # H4, in the column, reads its height (the lattice's within l0/2) at the start.
+        self.assertLess(abs(m["initialDepthH4"] - reference.MARIN_H), l0 / 2)
+        # The surge wets H3, then H2 (both between the column and the box), neither before
+        # a Ritter front (2 sqrt(g H), the frictionless dam break's; the lattice's front may
+        # lead by l0) could be there; H2 by the end, 2.5 times Ritter's time (the record: 1.7).
+        speed = 2 * math.sqrt(caseMetrics.G * reference.MARIN_H)
+        for gauge in (3, 2):
+            distance = reference.MARIN_COLUMN_X - reference.MARIN_GAUGE_X[gauge]
+            self.assertGreater(m["wet"][gauge], (distance - l0) / speed)
+        self.assertLess(m["wet"][3], m["wet"][2])
+        self.assertLess(m["wet"][2], end)
+        # It hits the box: P1 on the face towards the water rises above P* = 1/2, the
+        # stagnation pressure rho u^2 / 2 of a surge at half Ritter's speed, u = sqrt(g H)
+        # (the record's peak: 2.0; without the box the sensor reads nothing by 0.55 s).
+        self.assertGreater(m["pressure"][1]["peak"], 0.5)
+
     def test_martin_moyce_front_advances(self):
         folder = variants.run("damBreakMartinMoyce", l0=0.01, end_time=0.15)
         T, Z = caseMetrics.martinMoyce_series(folder)
@@ -96,6 +137,23 @@ class Tutorials(unittest.TestCase):
         left = [h for tk, h in zip(t, heights[0]) if tk > 1.3]
         self.assertGreater(max(left) - min(left), 0.02)   # it oscillates, by centimetres
         self.assertAlmostEqual(m["period"] / forcing, 1.0, delta=0.1)
+
+
+def box_sites(lower, upper, l0):
+    """(x, y, z) of the lattice sites (centres (i + 1/2) l0 from the origin) inside the box,
+    those within the generator's tolerance (1e-6 l0) of a face outside."""
+    tolerance = 1e-6 * l0
+    axes = [[(i + 0.5) * l0 for i in range(int(low / l0) - 1, int(high / l0) + 2)
+             if low + tolerance < (i + 0.5) * l0 < high - tolerance] for low, high in zip(lower, upper)]
+    return [(x, y, z) for x in axes[0] for y in axes[1] for z in axes[2]]
+
+
+def box_band(lower, upper, l0, layers):
+    """(wall, dummy) counts of a `fill no` band inside a box: sites closer than layers l0 to
+    the nearest face, wall within l0 (geometry/Fill.hpp)."""
+    depths = [min(min(c - low, high - c) for c, low, high in zip(site, lower, upper))
+              for site in box_sites(lower, upper, l0)]
+    return (sum(1 for d in depths if d < l0), sum(1 for d in depths if l0 <= d < layers * l0))
 
 
 if __name__ == "__main__":

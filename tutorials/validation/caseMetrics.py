@@ -19,6 +19,13 @@ Description
                           gauges beside the two walls, smoothed), the largest pressure at
                           each wall sensor and when it happens, and the largest after a
                           moving average over SLOSHING_PRESSURE_WINDOW.
+    damBreakObstacle(folder)
+                          the MARIN dam break on a box: RMS of each gauge's depth against
+                          the record over the run, the time each gauge gets wet against
+                          the record's; at the box's sensors P1 and P3 the first rise
+                          (per step), and the first-impact peak and the mean load after it
+                          after the noise figure's low-pass, against the digitised
+                          measurement.
     Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
 
 Usage
@@ -192,3 +199,75 @@ def damBreak_measured_noise():
     """The noise figure of the measured run at P1, the floor a simulation can be held to."""
     t_ref, p_ref = readers.lobovsky_pressure(1)
     return metrics.noise_rms(t_ref, p_ref, NOISE_WINDOW, *NOISE_SPAN)
+
+
+# tutorials/damBreakObstacle3D. A gauge is wet once its depth passes 2 cm: above the
+# record's dry readings (under 3 mm), below the one particle layer (about l0) a simulated
+# gauge first reads at the spacings the tutorial runs.
+OBSTACLE_WET_DEPTH = 0.02
+OBSTACLE_RHO = 998.0              # kg/m3, the tutorial's constant/physicalProperties
+OBSTACLE_RISE = 0.1               # P*, the first rise at the box's sensors
+OBSTACLE_PEAK_SPAN = (1.4, 3.0)   # t*: the first impact on the box (measured at 1.7 to 1.9)
+OBSTACLE_LOAD_SPAN = (3.0, 8.0)   # t*: the run-up load after it
+
+
+def damBreakObstacle_gauges(folder):
+    """(t, [depth at H1..H4]) of a run."""
+    return readers.sampler_series(folder, "gauges", "height")
+
+
+def damBreakObstacle_pressure(folder):
+    """(t*, {probe location: P* series}) of a run's `pressure` probes, t* = t sqrt(g/H),
+    P* = p/(rho g H), a dry sensor reading 0."""
+    t, pressures = readers.sampler_series(folder, "pressure", "p")
+    scale = OBSTACLE_RHO * G * reference.MARIN_H
+    time_scale = math.sqrt(G / reference.MARIN_H)
+    locations = readers.probe_locations(folder, "pressure", "p")
+    return ([tk * time_scale for tk in t],
+            {where: [p / scale for p in dry_as_zero(series)]
+             for where, series in zip(locations, pressures)})
+
+
+def marin_sensor(location):
+    """The experiment's sensor (1 or 3) at a probe's (x, y, z), or None: the measured ones
+    are on the box's face towards the water, on the centre line."""
+    for sensor, height in reference.MARIN_SENSOR_HEIGHTS.items():
+        if all(abs(a - b) < 1e-9 for a, b in zip(location, (reference.MARIN_BOX[1][0], height, 0.5))):
+            return sensor
+    return None
+
+
+def _pressure_figures(t, p, end):
+    """First rise, first-impact peak and mean load up to t* = `end` (the run's end, so that
+    a short run and the record are averaged over the same span; nan before the span)."""
+    smooth = metrics.moving_average(t, p, NOISE_WINDOW)
+    rise = metrics.first_rise(t, p, OBSTACLE_RISE)
+    found = metrics.peak(t, smooth, *OBSTACLE_PEAK_SPAN)
+    start, stop = OBSTACLE_LOAD_SPAN[0], min(OBSTACLE_LOAD_SPAN[1], end)
+    return {"rise": rise if rise is not None else math.nan,
+            "peak": found[1] if found else math.nan,
+            "load": metrics.time_average(t, smooth, start, stop) if stop > start else math.nan}
+
+
+def damBreakObstacle(folder):
+    t, depths = damBreakObstacle_gauges(folder)
+    t_ref, measured = readers.marin_wave_gauges()
+    result = {"rms": {}, "wet": {}, "measuredWet": {}, "pressure": {}, "measuredPressure": {}}
+    for gauge, depth in enumerate(depths, 1):
+        result["rms"][gauge] = metrics.rms_error(t, depth, t_ref, measured[gauge], 0.0, t[-1])
+        for key, (times, series) in (("wet", (t, depth)), ("measuredWet", (t_ref, measured[gauge]))):
+            wet = metrics.first_rise(times, series, OBSTACLE_WET_DEPTH)
+            result[key][gauge] = wet if wet is not None else math.nan
+    result["initialDepthH4"] = depths[3][0]
+    result["end"] = t[-1]
+    t_star, pressures = damBreakObstacle_pressure(folder)
+    at_sensors = {marin_sensor(where): p for where, p in pressures.items()}
+    for sensor in reference.MARIN_SENSOR_HEIGHTS:
+        if sensor not in at_sensors:
+            raise KeyError("%s: no pressure probe at P%d (x = %g m, y = %g m, z = 0.5 m)" % (
+                folder, sensor, reference.MARIN_BOX[1][0], reference.MARIN_SENSOR_HEIGHTS[sensor]))
+        result["pressure"][sensor] = _pressure_figures(t_star, at_sensors[sensor], t_star[-1])
+        t_ref, p_ref = readers.kleefsman_pressure(sensor)
+        result["measuredPressure"][sensor] = _pressure_figures(t_ref, p_ref, t_star[-1])
+    return result
+
