@@ -79,7 +79,8 @@ Size damBreak(int rows, int dimension)
 }
 
 // The sizes: in 2D about 10^4 fluid particles and up by factors of about 3; in 3D l0 = 0.02,
-// 0.01, 0.005 m, ... (3375, 27 000, 216 000 fluid particles), each 8 times the last.
+// 0.01, 0.005 m, ... (3150, 27 000, 216 000 fluid particles: 7, 15, 30 across), about 8
+// times the last.
 std::vector<int> sizeRows(int dimension, long maxFluidParticles)
 {
     std::vector<int> rows;

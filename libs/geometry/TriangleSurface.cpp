@@ -1,9 +1,9 @@
 #include "geometry/TriangleSurface.hpp"
 
 #include "core/Error.hpp"
+#include "core/VectorText.hpp"
 
 #include <algorithm>
-#include <sstream>
 #include <unordered_map>
 
 namespace mps::geometry {
@@ -35,13 +35,6 @@ EdgeFault faultOf(const EdgeUse& use)
 std::uint64_t edgeKey(std::uint32_t a, std::uint32_t b)
 {
     return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-}
-
-std::string str(const Vector& point)
-{
-    std::ostringstream text;
-    text << '(' << point.x() << ' ' << point.y() << ' ' << point.z() << ')';
-    return text.str();
 }
 
 } // namespace
@@ -84,8 +77,8 @@ void TriangleSurface::checkClosed(const std::string& description) const
                 const EdgeUse& use = edges.at(key);
                 if (faultOf(use) == fault) {
                     throw Error(description + what + std::to_string(count) + " edges" + after +
-                                ", e.g. the edge from " + str(points[key >> 32]) + " to " +
-                                str(points[key & 0xffffffffu]) + " (" + std::to_string(use.users()) +
+                                ", e.g. the edge from " + vectorText(points[key >> 32]) + " to " +
+                                vectorText(points[key & 0xffffffffu]) + " (" + std::to_string(use.users()) +
                                 (use.users() == 1 ? " triangle)" : " triangles)"));
                 }
             }

@@ -2,6 +2,7 @@
 
 #include "core/Application.hpp"
 #include "core/TimeFolder.hpp"
+#include "core/VectorText.hpp"
 #include "numerics/freeSurface/FreeSurface.hpp"
 #include "numerics/operators/Operators.hpp"
 #include "numerics/pressure/DensityErrorCompensation.hpp"
@@ -27,13 +28,6 @@ constexpr auto wall = static_cast<label>(ParticleType::wall);
 constexpr auto dummy = static_cast<label>(ParticleType::dummy);
 const std::string previousDensityField = "nPrevious";
 const std::string freeSurfaceField = "freeSurface";
-
-std::string vectorText(const Vector& v)
-{
-    std::ostringstream s;
-    s << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
-    return s.str();
-}
 
 std::string seconds(scalar s)
 {
