@@ -205,7 +205,7 @@ TEST_CASE("the model table builds only listed models and rejects unknown names",
     CHECK_THROWS_WITH(ModelTable(simulationCase, kernel),
                       Catch::Contains("mpsModels:4: keyword 'models' in dictionary 'mpsModels': unknown model "
                                       "'viscosity'; valid names: collision frameAcceleration gravity "
-                                      "laminarViscosity shifting"));
+                                      "laminarViscosity rigidBodies shifting"));
 }
 
 TEST_CASE("an unknown function object type lists the registered ones", "[functionObjects]")

@@ -56,7 +56,7 @@ struct Column {
         PressureSystem system;
         const auto walls = WallTreatment::types().select(wallBoundary, "test")({l0, false});
         walls->updateMasks(types);
-        const PressureEquationInput input{list, x, types, n, surface, {}, {}, {}, rho, dt, 1, 0, Vector(0, -9.81, 0)};
+        const PressureEquationInput input{list, x, types, n, surface, {}, {}, {}, rho, dt, 1, 0, Vector(0, -9.81, 0), {}};
         assemblePressureSystem(kernel, *walls, input, system);
         return system;
     }
@@ -234,7 +234,7 @@ std::vector<scalar> solveProjectionForm(Column& column, const Vector& fluidVeloc
     NeumannLayers walls({column.l0, true});  // the projection form, normals from the wall lattice
     walls.updateMasks(column.types);
     const PressureEquationInput input{column.list, column.x, column.types, n, column.surface, {}, div, u,
-                                      column.rho, column.dt, 1, 0, Vector(0, -9.81, 0)};
+                                      column.rho, column.dt, 1, 0, Vector(0, -9.81, 0), {}};
     assemblePressureSystem(column.kernel, walls, input, system);
     std::vector<scalar> p(column.x.size());
     system.scatter(solveWith("UMFPACK", system), p);

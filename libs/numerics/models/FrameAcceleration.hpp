@@ -2,11 +2,10 @@
 // Description
 //     A tank moving with displacement X(t), simulated in the tank's frame: the walls stay
 //     at rest and the fluid feels the equivalent body force -d2X/dt2 (the paper's
-//     sloshing set-up). The motion is either sinusoidal, X = A sin(omega t), whose force
-//     is A omega^2 sin(omega t), or replayed from a table of (t X) rows: X a scalar along
-//     `direction` or a vector with `dimension` components. For a table the acceleration
-//     is the three-point second difference at each row (for uneven spacing), linear in
-//     between, and zero before the first and after the last row (the tank at rest).
+//     sloshing set-up). The motion is a prescribed motion (bodies/PrescribedMotion.hpp),
+//     sinusoidal or replayed from a table, without rotation (a rotating frame would add
+//     forces this model does not have). The same dictionary moves the tank's walls
+//     instead when given to a rigid body (RigidBodies.hpp).
 //
 // Usage (constant/mpsModels)
 //     models (gravity frameAcceleration);
@@ -17,7 +16,9 @@
 
 #include "numerics/models/ModelTable.hpp"
 
-#include <filesystem>
+#include "numerics/bodies/PrescribedMotion.hpp"
+
+#include <memory>
 
 namespace mps::numerics {
 
@@ -33,13 +34,7 @@ public:
     Vector acceleration(scalar time) const;
 
 private:
-    void readTable(const std::filesystem::path& file, const Vector& direction);
-
-    bool sinusoidal_ = true;
-    Vector amplitude_ = Vector::Zero();
-    scalar omega_ = 0;
-    std::vector<scalar> times_;
-    std::vector<Vector> accelerations_;
+    std::unique_ptr<PrescribedMotion> motion_;
 };
 
 } // namespace mps::numerics

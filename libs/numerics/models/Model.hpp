@@ -7,6 +7,8 @@
 //                   Neumann wall condition (gravity, frame acceleration)
 //       explicit    per-particle accelerations added in the prediction (viscosity)
 //       shifting    on fluid positions after the correction
+//       motion      places moving walls' particles at the end of the step before the
+//                   prediction, with their velocities and accelerations (rigid bodies)
 //     A model that is not listed is never constructed, so it costs nothing.
 //
 // Usage (constant/mpsModels)
@@ -24,7 +26,7 @@
 
 namespace mps::numerics {
 
-enum class Stage { collision, bodyForce, explicitForces, shifting };
+enum class Stage { collision, bodyForce, explicitForces, shifting, motion };
 
 const char* name(Stage stage);
 
@@ -43,6 +45,9 @@ public:
     virtual void addAcceleration(StepContext&, std::span<Vector> /*acceleration*/) {}
     // Stage::shifting: moves fluid particles.
     virtual void shift(StepContext&) {}
+    // Stage::motion: moves wall particles to where they are at context.time + deltaT, sets
+    // their velocities there and their accelerations in `wallAcceleration`.
+    virtual void move(StepContext&, std::span<Vector> /*wallAcceleration*/) {}
 };
 
 } // namespace mps::numerics

@@ -4,6 +4,7 @@
 #include "numerics/models/FrameAcceleration.hpp"
 #include "numerics/models/Gravity.hpp"
 #include "numerics/models/LaminarViscosity.hpp"
+#include "numerics/models/RigidBodies.hpp"
 #include "numerics/models/Shifting.hpp"
 
 #include <algorithm>
@@ -12,7 +13,7 @@ namespace mps::numerics {
 
 namespace {
 
-constexpr int stageCount = 4;
+constexpr int stageCount = 5;
 
 } // namespace
 
@@ -23,6 +24,7 @@ const char* name(Stage stage)
     case Stage::bodyForce: return "bodyForce";
     case Stage::explicitForces: return "explicit";
     case Stage::shifting: return "shifting";
+    case Stage::motion: return "motion";
     }
     return "?";
 }
@@ -36,6 +38,7 @@ const Selector<ModelTable::Constructor::Function>& ModelTable::types()
         {"collision", Constructor::of<Collision>},
         {"shifting", Constructor::of<Shifting>},
         {"frameAcceleration", Constructor::of<FrameAcceleration>},
+        {"rigidBodies", Constructor::of<RigidBodies>},
     });
     return table;
 }

@@ -2,8 +2,8 @@
 // Description
 //     The models a case lists in constant/mpsModels, constructed in the listed order from
 //     the built-in table (gravity, laminarViscosity, collision, shifting,
-//     frameAcceleration). An unknown name is fatal and lists the valid ones; a model that
-//     is not listed is never constructed. Each model reads its `<name>Coeffs` dictionary
+//     frameAcceleration, rigidBodies). An unknown name is fatal and lists the valid ones;
+//     a model that is not listed is never constructed. Each model reads its `<name>Coeffs` dictionary
 //     (and any constant/ file it needs, e.g. constant/g for gravity).
 //
 // Usage (constant/mpsModels)

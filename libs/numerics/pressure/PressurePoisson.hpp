@@ -36,7 +36,8 @@ struct PressureEquationInput {
     scalar deltaT = 0;
     scalar sourceRelaxation = 1;  // gamma on rho (n0 - n*)/(n0 dt^2)
     scalar compressibility = 0;   // alpha: -(rho alpha/dt^2) p_i on the Laplacian rows
-    Vector wallForce = Vector::Zero();      // f - a_wall for the Neumann walls
+    Vector bodyForce = Vector::Zero();      // f, for the Neumann walls
+    std::span<const Vector> wallAccelerations;  // per particle, a_wall of moving walls; empty when all rest
 };
 
 struct PressureSystem {

@@ -185,7 +185,6 @@ void MpsSolver::readStartState()
     }
 
     const Dictionary uniform = readUniformTime(case_, start);
-    wallAcceleration_ = uniform.getOrDefault<Vector>("wallAcceleration", Vector::Zero());
     removed_ = uniform.getOrDefault<label>("removedParticles", 0);
     outflow_ = uniform.getOrDefault<label>("outflowParticles", 0);
     // From the state the run first started from, kept in every time folder: a restart from
@@ -196,7 +195,7 @@ void MpsSolver::readStartState()
         defaultMaxSpeed_ = kept > 0 ? kept : std::numeric_limits<scalar>::infinity();
     } else {
         defaultMaxSpeed_ = defaultMaxSpeed(models_->bodyForce(runTime_.value()),
-                                           domain_.bounds.max - domain_.bounds.min, maxFluidSpeed());
+                                           domain_.bounds.max - domain_.bounds.min, maxParticleSpeed());
     }
 
     particles_.add<label>(freeSurfaceField, 0);
@@ -276,22 +275,18 @@ void MpsSolver::logSetup()
     log_ << s.str() << "\n" << std::endl;
 }
 
-scalar MpsSolver::maxFluidSpeed() const
+scalar MpsSolver::maxParticleSpeed() const
 {
-    const auto& u = particles_.U();
-    const auto& types = particles_.type();
     scalar maxSpeed2 = 0;
-    for (std::size_t i = 0; i < u.size(); ++i) {
-        if (types[i] == fluid) {
-            maxSpeed2 = std::max(maxSpeed2, u[i].squaredNorm());
-        }
+    for (const Vector& u : particles_.U()) {
+        maxSpeed2 = std::max(maxSpeed2, u.squaredNorm());
     }
     return std::sqrt(maxSpeed2);
 }
 
 scalar MpsSolver::courantSpeed() const
 {
-    const scalar speed = maxFluidSpeed();
+    const scalar speed = maxParticleSpeed();
     if (runTime_.control().courantSpeed == ControlDict::CourantSpeed::particle) {
         return speed;
     }
@@ -382,6 +377,15 @@ void MpsSolver::predict()
     const auto scope = timers_.measure(TimedStage::prediction);
     startPositions_ = particles_.position();
     numerics::predict(particles_, runTime_.deltaT(), bodyForce_, acceleration_);
+    if (models_->at(Stage::motion).empty()) {
+        wallAccelerations_.clear();  // walls at rest
+        return;
+    }
+    wallAccelerations_.assign(particles_.size(), Vector::Zero());
+    StepContext context = stepContext(search_->neighbours());
+    for (Model* model : models_->at(Stage::motion)) {
+        model->move(context, wallAccelerations_);
+    }
 }
 
 void MpsSolver::findNeighbours()
@@ -437,7 +441,8 @@ void MpsSolver::assemblePressure()
                                       dt,
                                       schemes_.sourceRelaxation,
                                       schemes_.compressibility,
-                                      bodyForce_ - wallAcceleration_};
+                                      bodyForce_,
+                                      wallAccelerations_};
     assemblePressureSystem(kernel_, *walls_, input, system_);
 }
 
@@ -485,9 +490,8 @@ void MpsSolver::correct()
         minimumMask_[i] = interacting[i] && system_.solved(i);
         gradientMask_[i] = fluidMask[i] || minimumMask_[i];
     }
-    // At rest relative to the walls the pressure grows at rho (f - a_wall), as in the Neumann condition.
-    const GradientForm form{schemes_.gradient, schemes_.gradientCorrection,
-                            rho_ * (bodyForce_ - wallAcceleration_).norm()};
+    // At rest the pressure grows at rho f.
+    const GradientForm form{schemes_.gradient, schemes_.gradientCorrection, rho_ * bodyForce_.norm()};
     StepContext context = stepContext(search_->neighbours());
     numerics::correct(context, form, {gradientMask_, minimumMask_, fluidMask}, startPositions_, pressureGradient_);
 }
@@ -624,7 +628,6 @@ void MpsSolver::write()
         uniform.set<std::string>("name", name);
         uniform.set<label>("index", runTime_.timeIndex());
         uniform.set<scalar>("deltaT", runTime_.deltaT());
-        uniform.set<Vector>("wallAcceleration", wallAcceleration_);
         uniform.set<label>("removedParticles", removed_);
         uniform.set<label>("outflowParticles", outflow_);
         uniform.set<scalar>("defaultMaxSpeed", std::isfinite(defaultMaxSpeed_) ? defaultMaxSpeed_ : 0);

@@ -5,7 +5,8 @@
 //     by the projection method and writes time folders. One step, each stage in its file:
 //       1. neighbours at r^n and n^n (only when ECS, collision or an explicit model needs
 //          them); collision models on velocities; explicit models' accelerations
-//       2. prediction: u* = u^n + dt (f + explicit accelerations), r* = r^n + dt u*
+//       2. prediction: u* = u^n + dt (f + explicit accelerations), r* = r^n + dt u*;
+//          moving walls placed where they are at the end of the step
 //       3. neighbours and number density n* at r*; free-surface detection
 //       4. assembly and solve of <lap p> = rho (n0 - n*)/(n0 dt^2) + ECS, p = 0 on the surface,
 //          with the walls of the case's wall treatment (walls/WallTreatment.hpp)
@@ -18,8 +19,8 @@
 //     Each time folder also holds the label field `freeSurface` (1 on the free surface of
 //     the step's predicted positions). Restart state written with each time folder: the
 //     field `nPrevious` (n^n, for the ECS of the next step), and in uniform/time the step
-//     index, deltaT, the wall acceleration and the particles removed so far (and of them
-//     the outflow). The time step follows from the state alone (CFL on the current
+//     index, deltaT and the particles removed so far (and of them the outflow); moving
+//     walls (models/RigidBodies.hpp) add their reference positions `position0`. The time step follows from the state alone (CFL on the current
 //     velocities, shortened to meet write and end times), so a run split in two gives the
 //     result of one run.
 //
@@ -85,7 +86,8 @@ private:
     void logSummary(const RunSummary& summary);
     // The speed of the Courant number (courantSpeed of system/controlDict).
     scalar courantSpeed() const;
-    scalar maxFluidSpeed() const;
+    // Fluid or moving wall (walls at rest have U = 0).
+    scalar maxParticleSpeed() const;
     // The neighbour list of the particles as they are now (after any were removed).
     const NeighbourList& currentNeighbours() const;
     StepContext stepContext(const NeighbourList& neighbours);
@@ -134,9 +136,6 @@ private:
     Domain domain_;
 
     ParticleFields particles_;
-    // a_wall of the Neumann condition, the last step's (the next one's is not known yet).
-    // Walls are at rest in the frame a case is computed in, so it stays as restored.
-    Vector wallAcceleration_ = Vector::Zero();
     label removed_ = 0;   // fluid particles removed so far
     label outflow_ = 0;   // of these, through the domain's open faces
     bool havePrevious_ = false;
@@ -145,6 +144,7 @@ private:
 
     // Per-step work arrays (sized with the particles).
     Vector bodyForce_ = Vector::Zero();  // of the step, at its mid-point
+    std::vector<Vector> wallAccelerations_;  // a_wall of moving walls' particles; empty when none move
     std::vector<std::uint8_t> freeSurface_, minimumMask_, gradientMask_;
     std::vector<scalar> nCurrent_, nStar_, compensation_, velocityDivergence_;
     std::vector<Vector> startPositions_, acceleration_, pressureGradient_;

@@ -24,6 +24,12 @@ std::int64_t nearestFluid(const NeighbourList& list, std::span<const label> type
     return nearest;
 }
 
+// f - a_w of the Neumann condition at wall particle i.
+Vector wallForce(const PressureEquationInput& in, std::size_t i)
+{
+    return in.wallAccelerations.empty() ? in.bodyForce : Vector(in.bodyForce - in.wallAccelerations[i]);
+}
+
 // p_w - p_f of the projection form for wall i and its fluid partner f, d = r_w - r_f.
 scalar projectionJump(const PressureEquationInput& in, const Vector& n, std::size_t i, std::size_t f,
                       const Vector& away)
@@ -35,7 +41,8 @@ scalar projectionJump(const PressureEquationInput& in, const Vector& n, std::siz
     // Only the approach speed across the wall is the pressure's to stop; the tangential
     // pressure gradient is that of rest. With the full relative velocity a fluid sliding
     // past a wall raised rho U (d.t)/dt, several times rho U^2, at every step.
-    const Vector tangentialForce = in.wallForce - in.wallForce.dot(n) * n;
+    const Vector force = wallForce(in, i);
+    const Vector tangentialForce = force - force.dot(n) * n;
     return in.rho / in.deltaT * relative.dot(n) * away.dot(n) + in.rho * tangentialForce.dot(away);
 }
 
@@ -63,7 +70,7 @@ void NeumannWalls::setWallPressures(const PressureEquationInput& in, PressureSys
         const Vector away = in.positions[i] - in.positions[f];
         system.partnerOf[i] = f;
         system.wallJump[i] = projectionForm_ ? projectionJump(in, normals_[i], i, static_cast<std::size_t>(f), away)
-                                             : in.rho * in.wallForce.dot(away);
+                                             : in.rho * wallForce(in, i).dot(away);
     }
 }
 
