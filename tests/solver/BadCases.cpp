@@ -50,7 +50,7 @@ TEST_CASE("an unknown model name lists the valid models", "[solver][bad]")
 {
     expectFailure("model", [](test::CaseFiles& f) {
         f.text["constant/mpsModels"] = "models (gravity surfaceTension);\n";
-    }, "unknown model 'surfaceTension'; valid names: collision frameAcceleration gravity laminarViscosity shifting");
+    }, "unknown model 'surfaceTension'; valid names: collision frameAcceleration gravity laminarViscosity rigidBodies shifting");
 }
 
 TEST_CASE("an unknown pressure solver lists the valid solvers", "[solver][bad]")

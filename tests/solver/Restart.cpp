@@ -2,7 +2,7 @@
 // bit for bit:
 // with the default neighbour search (a Verlet list, rebuilt from scratch at the restart)
 // and the default method, with the stabilised set, with a time-dependent frame
-// acceleration, in binary and in ascii time folders, with either Courant speed, and in 3D;
+// acceleration, with walls moving as a rigid body, in binary and in ascii time folders, with either Courant speed, and in 3D;
 // and with the same runaway limit.
 
 #include "TankCase.hpp"
@@ -134,6 +134,14 @@ TEST_CASE("restart with the defaults, the stabilised set, a moving frame and bot
                                            "frameAccelerationCoeffs { motion sinusoidal; amplitude (0.05 0 0); "
                                            "omega 10; }\n";
         checkRestart("frame", files, initial, spec.l0);
+    }
+    SECTION("the tank rocking and sliding as a rigid body: its walls continue from their reference positions")
+    {
+        files.text["constant/mpsModels"] = "models (gravity rigidBodies shifting collision);\n"
+                                           "rigidBodiesCoeffs { tank { shapes (tank); motion sinusoidal; "
+                                           "amplitude (0.02 0.01 0); angleAmplitude 8; origin (0.06 0 0); "
+                                           "omega 20; } }\n";
+        checkRestart("rigidBodies", files, initial, spec.l0);
     }
 }
 

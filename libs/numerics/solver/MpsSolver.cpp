@@ -426,7 +426,7 @@ void MpsSolver::assemblePressure()
     if (schemes_.divergenceSource) {
         velocityDivergence_.resize(particles_.size());
         divergence(list, kernel_, schemes_.gradientCorrection, particles_.position(), particles_.U(),
-                   walls_->divergenceNeighbours(), walls_->fluid(), velocityDivergence_);
+                   walls_->divergenceNeighbours(), walls_->solvers(), velocityDivergence_);
         velocityDivergence = velocityDivergence_;
     }
     const PressureEquationInput input{list,

@@ -20,7 +20,7 @@ const Selector<WallTreatment::Constructor::Function>& WallTreatment::types()
 void WallTreatment::updateMasks(std::span<const label> types)
 {
     const std::size_t count = types.size();
-    for (auto* mask : {&fluid_, &interacting_, &numberDensity_, &surfaceCandidates_, &cover_, &divergenceNeighbours_}) {
+    for (auto* mask : {&fluid_, &interacting_, &numberDensity_, &surfaceCandidates_, &cover_, &divergenceNeighbours_, &solvers_}) {
         mask->resize(count);
     }
     for (std::size_t i = 0; i < count; ++i) {
@@ -31,6 +31,7 @@ void WallTreatment::updateMasks(std::span<const label> types)
         surfaceCandidates_[i] = rules_.mayBeOnSurface[t];
         cover_[i] = rules_.covers[t];
         divergenceNeighbours_[i] = rules_.interacts[t] && !rules_.takesPartnerPressure[t];
+        solvers_[i] = rules_.solvesPressure[t];
     }
 }
 

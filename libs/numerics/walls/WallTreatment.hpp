@@ -56,6 +56,9 @@ public:
     // Neighbours in div u*: not the walls whose pressure jump carries their share of the
     // projection.
     Mask divergenceNeighbours() const { return divergenceNeighbours_; }
+    // The particles with a row of their own in the pressure equation (when off the free
+    // surface): each takes the equation's whole source, div u* included.
+    Mask solvers() const { return solvers_; }
 
     // Whether a particle of this type solves the Poisson equation (when off the free surface).
     bool solvesPressure(label type) const { return rules_.solvesPressure[static_cast<std::size_t>(type)]; }
@@ -88,7 +91,7 @@ protected:
 private:
     Rules rules_;
     std::vector<std::uint8_t> fluid_, interacting_, numberDensity_, surfaceCandidates_, cover_,
-        divergenceNeighbours_;
+        divergenceNeighbours_, solvers_;
 };
 
 } // namespace mps::numerics
