@@ -214,5 +214,5 @@ TEST_CASE("an unknown function object type lists the registered ones", "[functio
     const Case simulationCase(std::filesystem::temp_directory_path());
     CHECK_THROWS_WITH(newFunctionObjects(functions, solverFunctionObjects(), simulationCase, CaseLattice{}, "0", 6),
                       "controlDict.functions:3: keyword 'type' in dictionary 'controlDict.functions.probe1': unknown "
-                      "function object type 'probes'; valid names: solverStatistics");
+                      "function object type 'probes'; valid names: rigidBodyState solverStatistics");
 }

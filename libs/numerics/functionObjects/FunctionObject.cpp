@@ -1,5 +1,6 @@
 #include "numerics/functionObjects/FunctionObject.hpp"
 
+#include "numerics/functionObjects/RigidBodyStateOutput.hpp"
 #include "numerics/functionObjects/SolverStatistics.hpp"
 
 #include <cmath>
@@ -70,6 +71,7 @@ const FunctionObjectTypes& solverFunctionObjects()
 {
     static const FunctionObjectTypes table("function object type", {
         {"solverStatistics", FunctionObjectConstructor::of<SolverStatistics>},
+        {"rigidBodyState", FunctionObjectConstructor::of<RigidBodyStateOutput>},
     });
     return table;
 }

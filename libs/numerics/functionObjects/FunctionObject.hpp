@@ -41,6 +41,8 @@
 
 namespace mps::numerics {
 
+class ModelTable;
+
 // What the solver knows of a step beyond the particles. The neighbour list, number density
 // and free-surface flags are those of the step's predicted positions (the pressure solve's).
 struct SolverStep {
@@ -54,6 +56,7 @@ struct SolverStep {
     // through the domain's open faces.
     label removedParticles = 0;
     label outflowParticles = 0;
+    const ModelTable* models = nullptr;  // the run's models, for those that report their state
 };
 
 // One particle state: after a solver step (positions, velocities and pressures final), or
@@ -117,7 +120,8 @@ private:
 using FunctionObjectConstructor = Factory<FunctionObject, const FunctionObjectSetup&>;
 using FunctionObjectTypes = Selector<FunctionObjectConstructor::Function>;
 
-// The function objects of the solver library (solverStatistics); they need a SolverStep.
+// The function objects of the solver library (solverStatistics, rigidBodyState); they
+// need a SolverStep.
 const FunctionObjectTypes& solverFunctionObjects();
 
 // One object per enabled entry of `functions` (controlDict's), in file order, each of a

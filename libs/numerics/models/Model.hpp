@@ -7,14 +7,16 @@
 //                   Neumann wall condition (gravity, frame acceleration)
 //       explicit    per-particle accelerations added in the prediction (viscosity)
 //       shifting    on fluid positions after the correction
-//       motion      places moving walls' particles at the end of the step before the
-//                   prediction, with their velocities and accelerations (rigid bodies)
+//       motion      places moving walls' particles before the prediction, with their
+//                   velocities and accelerations, and after the correction those the
+//                   fluid moves (rigid bodies)
 //     A model that is not listed is never constructed, so it costs nothing.
 //
 // Usage (constant/mpsModels)
 //     models (gravity shifting collision);
 //     shiftingCoeffs { r0 0.99; }
 
+#include "core/Dictionary.hpp"
 #include "core/ParticleFields.hpp"
 #include "core/Types.hpp"
 #include "numerics/StepContext.hpp"
@@ -48,6 +50,14 @@ public:
     // Stage::motion: moves wall particles to where they are at context.time + deltaT, sets
     // their velocities there and their accelerations in `wallAcceleration`.
     virtual void move(StepContext&, std::span<Vector> /*wallAcceleration*/) {}
+    // Stage::motion, after the correction: bodies moved by the fluid take the force of the
+    // pressure just solved and the body force f, and move to the end of the step.
+    virtual void respond(StepContext&, const Vector& /*bodyForce*/, std::span<const Vector> /*wallAcceleration*/) {}
+
+    // What a restart needs beyond the particle fields, in the sub-dictionary of the
+    // model's name in uniform/time.
+    virtual void writeState(Dictionary&) const {}
+    virtual void readState(const Dictionary&) {}
 };
 
 } // namespace mps::numerics

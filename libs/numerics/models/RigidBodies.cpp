@@ -1,8 +1,7 @@
 #include "numerics/models/RigidBodies.hpp"
 
-#include "core/CaseLattice.hpp"
-
 #include <algorithm>
+#include <cmath>
 
 namespace mps::numerics {
 
@@ -14,11 +13,10 @@ constexpr auto fluid = static_cast<label>(ParticleType::fluid);
 
 } // namespace
 
-RigidBodies::RigidBodies(const ModelSetup& setup)
+RigidBodies::RigidBodies(const ModelSetup& setup) : lattice_(CaseLattice::read(setup.simulationCase))
 {
-    const CaseLattice lattice = CaseLattice::read(setup.simulationCase);
-    shapeNames_ = lattice.shapes;
-    bodyOfShape_.assign(shapeNames_.size(), -1);
+    const auto& shapeNames = lattice_.shapes;
+    bodyOfShape_.assign(shapeNames.size(), -1);
     if (setup.coeffs.empty()) {
         throw Error("rigidBodies needs a sub-dictionary per body in rigidBodiesCoeffs", setup.coeffs.where());
     }
@@ -29,15 +27,15 @@ RigidBodies::RigidBodies(const ModelSetup& setup)
         const Dictionary& dict = entry.dict();
         const int index = static_cast<int>(bodies_.size());
         for (const auto& shape : dict.get<std::vector<std::string>>("shapes")) {
-            const auto found = std::find(shapeNames_.begin(), shapeNames_.end(), shape);
-            if (found == shapeNames_.end()) {
+            const auto found = std::find(shapeNames.begin(), shapeNames.end(), shape);
+            if (found == shapeNames.end()) {
                 std::string names;
-                for (const auto& name : shapeNames_) {
+                for (const auto& name : shapeNames) {
                     names += " " + name;
                 }
                 throw dict.error("shapes", "no shape '" + shape + "' in constant/lattice; its shapes are" + names);
             }
-            int& owner = bodyOfShape_[static_cast<std::size_t>(found - shapeNames_.begin())];
+            int& owner = bodyOfShape_[static_cast<std::size_t>(found - shapeNames.begin())];
             if (owner >= 0) {
                 throw dict.error("shapes", "shape '" + shape + "' already moves with body '" +
                                                bodies_[static_cast<std::size_t>(owner)].name + "'");
@@ -46,8 +44,13 @@ RigidBodies::RigidBodies(const ModelSetup& setup)
         }
         Dictionary motion = dict;
         motion.remove("shapes");
-        bodies_.push_back(Body{entry.keyword(), PrescribedMotion::New(motion, setup.simulationCase,
-                                                                      setup.kernel.dimension)});
+        Body body{entry.keyword(), nullptr, std::nullopt, {}};
+        if (motion.found("motion") && motion.get<std::string>("motion") == "floating") {
+            body.floating.emplace(motion, setup.kernel.dimension, setup.kernel.l0);
+        } else {
+            body.motion = PrescribedMotion::New(motion, setup.simulationCase, setup.kernel.dimension);
+        }
+        bodies_.push_back(std::move(body));
     }
 }
 
@@ -59,7 +62,18 @@ int RigidBodies::bodyOf(label type, label shape) const
     return bodyOfShape_[static_cast<std::size_t>(shape)];
 }
 
-void RigidBodies::setReferencePositions(ParticleFields& particles, scalar startTime) const
+std::int64_t RigidBodies::cellKey(const Vector& reference, const Eigen::Vector3i& offset) const
+{
+    // Sites sit at origin + (i + 1/2) l0; 21 bits an axis.
+    std::int64_t key = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const auto i = std::lround((reference[axis] - lattice_.origin[axis]) / lattice_.l0 - 0.5) + offset[axis];
+        key = (key << 21) | ((i + (1 << 20)) & ((1 << 21) - 1));
+    }
+    return key;
+}
+
+void RigidBodies::setReferencePositions(ParticleFields& particles, scalar startTime)
 {
     if (!particles.has(shapeField)) {
         throw Error("rigidBodies finds its bodies by the particles' 'shape' field, which mpsGenerate writes; "
@@ -69,27 +83,42 @@ void RigidBodies::setReferencePositions(ParticleFields& particles, scalar startT
     const auto& shapes = particles.get<label>(shapeField);
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const label s = shapes[i];
-        if (types[i] == fluid && s >= 0 && static_cast<std::size_t>(s) < bodyOfShape_.size() &&
-            bodyOfShape_[static_cast<std::size_t>(s)] >= 0) {
-            throw Error("shape '" + shapeNames_[static_cast<std::size_t>(s)] + "' of body '" +
-                        bodies_[static_cast<std::size_t>(bodyOfShape_[static_cast<std::size_t>(s)])].name +
+        if (types[i] == fluid && bodyOf(static_cast<label>(ParticleType::wall), s) >= 0) {
+            throw Error("shape '" + lattice_.shapes[static_cast<std::size_t>(s)] + "' of body '" +
+                        bodies_[static_cast<std::size_t>(bodyOf(static_cast<label>(ParticleType::wall), s))].name +
                         "' holds fluid particles (particle " + std::to_string(i) +
                         "); only wall shapes (role wall) move as bodies");
         }
     }
-    if (particles.has(referenceField)) {
-        return;
+    if (!particles.has(referenceField)) {
+        std::vector<RigidMotionState> start;
+        for (const auto& body : bodies_) {
+            start.push_back(body.motion ? body.motion->at(startTime) : RigidMotionState{});
+        }
+        const auto& x = particles.position();
+        auto& reference = particles.add<Vector>(referenceField);
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            const int b = bodyOf(types[i], shapes[i]);
+            if (b >= 0) {
+                reference[i] = start[static_cast<std::size_t>(b)].reference(x[i]);
+            }
+        }
     }
-    std::vector<RigidMotionState> start;
-    for (const auto& body : bodies_) {
-        start.push_back(body.motion->at(startTime));
-    }
-    const auto& x = particles.position();
-    auto& reference = particles.add<Vector>(referenceField);
+    const auto& reference = particles.get<Vector>(referenceField);
+    std::vector<std::vector<Vector>> members(bodies_.size());
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const int b = bodyOf(types[i], shapes[i]);
         if (b >= 0) {
-            reference[i] = start[static_cast<std::size_t>(b)].reference(x[i]);
+            members[static_cast<std::size_t>(b)].push_back(reference[i]);
+            bodies_[static_cast<std::size_t>(b)].cells.insert(cellKey(reference[i], Eigen::Vector3i::Zero()));
+        }
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        if (members[b].empty()) {
+            throw Error("body '" + bodies_[b].name + "' has no particles: its shapes hold no wall or dummy particle");
+        }
+        if (bodies_[b].floating) {
+            bodies_[b].floating->setReference(members[b]);
         }
     }
 }
@@ -101,9 +130,14 @@ void RigidBodies::move(StepContext& context, std::span<Vector> wallAcceleration)
         setReferencePositions(particles, context.time);
         referenceChecked_ = true;
     }
-    std::vector<RigidMotionState> end;
-    for (const auto& body : bodies_) {
-        end.push_back(body.motion->at(context.time + context.deltaT));
+    std::vector<RigidMotionState> prescribed(bodies_.size());
+    std::vector<RigidBodyState> predicted(bodies_.size());
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        if (bodies_[b].motion) {
+            prescribed[b] = bodies_[b].motion->at(context.time + context.deltaT);
+        } else {
+            predicted[b] = bodies_[b].floating->predicted(context.deltaT);
+        }
     }
     const auto& types = particles.type();
     const auto& shapes = particles.get<label>(shapeField);
@@ -115,10 +149,122 @@ void RigidBodies::move(StepContext& context, std::span<Vector> wallAcceleration)
         if (b < 0) {
             continue;
         }
-        const RigidMotionState& state = end[static_cast<std::size_t>(b)];
-        x[i] = state.position(reference[i]);
-        u[i] = state.velocityAt(x[i]);
-        wallAcceleration[i] = state.accelerationAt(x[i]);
+        const auto k = static_cast<std::size_t>(b);
+        if (bodies_[k].motion) {
+            x[i] = prescribed[k].position(reference[i]);
+            u[i] = prescribed[k].velocityAt(x[i]);
+            wallAcceleration[i] = prescribed[k].accelerationAt(x[i]);
+        } else {
+            const FloatingBody& body = *bodies_[k].floating;
+            x[i] = body.position(predicted[k], reference[i]);
+            u[i] = body.velocityAt(predicted[k], x[i]);
+            wallAcceleration[i] = body.accelerationAt(predicted[k], x[i]);  // the last step's
+        }
+    }
+}
+
+void RigidBodies::pressureForce(const Body& body, const Vector& centre, const Eigen::Matrix3d& rotation,
+                                const ParticleFields& particles, const Vector& bodyForce,
+                                std::span<const Vector> wallAcceleration, scalar rho, Vector& force,
+                                Vector& moment) const
+{
+    const int dimension = lattice_.dimension;
+    const scalar area = std::pow(lattice_.l0, dimension - 1);
+    const auto& types = particles.type();
+    const auto& shapes = particles.get<label>(shapeField);
+    const auto& reference = particles.get<Vector>(referenceField);
+    const auto& x = particles.position();
+    const auto& p = particles.p();
+    force.setZero();
+    moment.setZero();
+    const int self = static_cast<int>(&body - bodies_.data());
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (bodyOf(types[i], shapes[i]) != self || p[i] == 0) {
+            continue;  // another body's, or dry
+        }
+        for (int axis = 0; axis < dimension; ++axis) {
+            for (const int side : {-1, 1}) {
+                Eigen::Vector3i offset = Eigen::Vector3i::Zero();
+                offset[axis] = side;
+                if (body.cells.count(cellKey(reference[i], offset))) {
+                    continue;  // inside the body
+                }
+                const Vector normal = side * rotation.col(axis);  // outward
+                const Vector toFace = 0.5 * lattice_.l0 * normal;
+                const scalar pFace = p[i] + rho * (bodyForce - wallAcceleration[i]).dot(toFace);
+                const Vector faceForce = -pFace * area * normal;
+                force += faceForce;
+                moment += (x[i] + toFace - centre).cross(faceForce);
+            }
+        }
+    }
+}
+
+void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::span<const Vector> wallAcceleration)
+{
+    ParticleFields& particles = context.particles;
+    bool floating = false;
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        Body& body = bodies_[b];
+        if (body.floating) {
+            floating = true;
+            const RigidBodyState at = body.floating->predicted(context.deltaT);
+            pressureForce(body, at.centre, at.orientation.toRotationMatrix(), particles, bodyForce, wallAcceleration,
+                          context.rho, body.force, body.moment);
+            body.floating->advance(body.force, body.moment, bodyForce, context.rho, context.deltaT);
+        } else {
+            const RigidMotionState at = body.motion->at(context.time + context.deltaT);
+            pressureForce(body, at.origin + at.displacement, at.rotation, particles, bodyForce, wallAcceleration,
+                          context.rho, body.force, body.moment);
+        }
+    }
+    if (!floating) {
+        return;
+    }
+    const auto& types = particles.type();
+    const auto& shapes = particles.get<label>(shapeField);
+    const auto& reference = particles.get<Vector>(referenceField);
+    auto& x = particles.position();
+    auto& u = particles.U();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const int b = bodyOf(types[i], shapes[i]);
+        if (b < 0 || !bodies_[static_cast<std::size_t>(b)].floating) {
+            continue;
+        }
+        const FloatingBody& body = *bodies_[static_cast<std::size_t>(b)].floating;
+        x[i] = body.position(body.state(), reference[i]);
+        u[i] = body.velocityAt(body.state(), x[i]);
+    }
+}
+
+RigidBodies::Pose RigidBodies::pose(std::size_t b, scalar time) const
+{
+    const Body& body = bodies_[b];
+    if (body.floating) {
+        const RigidBodyState& state = body.floating->state();
+        const Eigen::AngleAxisd turn(state.orientation);
+        return {state.centre, turn.angle() * turn.axis(), state.velocity, state.angularVelocity};
+    }
+    const RigidMotionState state = body.motion->at(time);
+    const Eigen::AngleAxisd turn(state.rotation);
+    return {state.origin + state.displacement, turn.angle() * turn.axis(), state.velocity, state.angularVelocity};
+}
+
+void RigidBodies::writeState(Dictionary& dict) const
+{
+    for (const auto& body : bodies_) {
+        if (body.floating) {
+            body.floating->writeState(dict.setDict(body.name));
+        }
+    }
+}
+
+void RigidBodies::readState(const Dictionary& dict)
+{
+    for (auto& body : bodies_) {
+        if (const Dictionary* state = body.floating ? dict.findDict(body.name) : nullptr) {
+            body.floating->readState(*state);
+        }
     }
 }
 

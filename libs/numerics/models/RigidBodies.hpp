@@ -1,18 +1,26 @@
 #pragma once
 // Description
 //     Walls that move: each body is one or more wall shapes of constant/lattice (their
-//     wall and dummy particles, as mpsGenerate made them) moving rigidly by a prescribed
-//     motion (bodies/PrescribedMotion.hpp). Before the fluid's prediction the body's
-//     particles are placed where the motion has them at the end of the step, with its
-//     velocity there, so the pressure equation sees the wall where it will be (its
-//     number density, div u* and the Neumann condition's relative velocity); the
-//     acceleration of each wall particle enters the Neumann wall pressure (the paper's
-//     Eq. 4 term), the velocity the viscous term and the collisions.
+//     wall and dummy particles, as mpsGenerate made them) moving rigidly, either by a
+//     prescribed motion (bodies/PrescribedMotion.hpp: `motion sinusoidal | table`) or
+//     floating, moved by the fluid (bodies/FloatingBody.hpp: `motion floating`).
+//
+//     Before the fluid's prediction a body's particles are placed where the step ends (a
+//     prescribed motion) or where its velocity takes them (a floating body), with their
+//     velocities, so the pressure equation sees the wall where it will be (its number
+//     density, div u* and the Neumann condition's relative velocity); the acceleration of
+//     each wall particle enters the Neumann wall pressure (the paper's Eq. 4 term), the
+//     velocity the viscous term and the collisions. After the correction a floating body
+//     takes the pressure's force and moves to the end of the step. The force of every body
+//     is kept for output (functionObjects/RigidBodyStateOutput.hpp); the pressure on a moving
+//     wall's faces as on a floating body's (FloatingBody.hpp).
 //
 //     Each particle is placed from its reference position, the vector field `position0`
 //     (zero for particles of no body): at the first start it is the generated position
 //     taken back through the motion at the start time, and it is written with every time
-//     folder, so a restart places the walls exactly as the uninterrupted run.
+//     folder, so a restart places the walls exactly as the uninterrupted run. A floating
+//     body's state (centre, orientation, velocities, accelerations, the fluid's force) is
+//     kept in uniform/time under `rigidBodies`.
 //
 // Usage (constant/mpsModels)
 //     models (gravity rigidBodies);
@@ -21,18 +29,23 @@
 //         piston
 //         {
 //             shapes      (piston);       // shapes of constant/lattice, walls only
-//             motion      sinusoidal;     // sinusoidal | table (PrescribedMotion.hpp)
+//             motion      sinusoidal;     // sinusoidal | table | floating
 //             amplitude   (0.05 0 0);
 //             omega       6.28;
 //             rampTime    1;
 //         }
+//         box { shapes (box); motion floating; density 500; }
 //     }
 
+#include "core/CaseLattice.hpp"
+#include "numerics/bodies/FloatingBody.hpp"
 #include "numerics/bodies/PrescribedMotion.hpp"
 #include "numerics/models/ModelTable.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace mps::numerics {
@@ -44,21 +57,45 @@ public:
     std::string name() const override { return "rigidBodies"; }
     std::vector<Stage> stages() const override { return {Stage::motion}; }
     void move(StepContext& context, std::span<Vector> wallAcceleration) override;
+    void respond(StepContext& context, const Vector& bodyForce, std::span<const Vector> wallAcceleration) override;
+    void writeState(Dictionary& dict) const override;
+    void readState(const Dictionary& dict) override;
 
-private:
     struct Body {
         std::string name;
-        std::unique_ptr<PrescribedMotion> motion;
+        std::unique_ptr<PrescribedMotion> motion;  // or
+        std::optional<FloatingBody> floating;
+        // The lattice cells of its particles (reference configuration), for its surface.
+        std::unordered_set<std::int64_t> cells;
+        // The fluid's pressure force and moment (about the centre) of the last step.
+        Vector force = Vector::Zero();
+        Vector moment = Vector::Zero();
     };
+    const std::vector<Body>& bodies() const { return bodies_; }
+    // Where body b is at `time` (at the end of the last step for a floating body): the
+    // centre (of mass, or the prescribed motion's origin moved), the rotation vector from
+    // the reference configuration (rad), the velocity of that centre and the angular velocity.
+    struct Pose {
+        Vector centre, rotation, velocity, angularVelocity;
+    };
+    Pose pose(std::size_t b, scalar time) const;
 
-    // Registers position0 where the start's time folder has none.
-    void setReferencePositions(ParticleFields& particles, scalar startTime) const;
+private:
+    // Registers position0 where the start's time folder has none, and sets up the
+    // floating bodies from their reference particles.
+    void setReferencePositions(ParticleFields& particles, scalar startTime);
     // The body a particle belongs to, or -1.
     int bodyOf(label type, label shape) const;
+    std::int64_t cellKey(const Vector& reference, const Eigen::Vector3i& offset) const;
+    // The fluid's pressure force and moment (about `centre`) on a body turned by `rotation`
+    // from its reference configuration.
+    void pressureForce(const Body& body, const Vector& centre, const Eigen::Matrix3d& rotation,
+                       const ParticleFields& particles, const Vector& bodyForce,
+                       std::span<const Vector> wallAcceleration, scalar rho, Vector& force, Vector& moment) const;
 
+    CaseLattice lattice_;
     std::vector<Body> bodies_;
     std::vector<int> bodyOfShape_;  // by the particles' shape index
-    std::vector<std::string> shapeNames_;
     bool referenceChecked_ = false;
 };
 

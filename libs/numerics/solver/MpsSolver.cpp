@@ -185,6 +185,11 @@ void MpsSolver::readStartState()
     }
 
     const Dictionary uniform = readUniformTime(case_, start);
+    for (const auto& model : models_->models()) {
+        if (const Dictionary* state = uniform.findDict(model->name())) {
+            model->readState(*state);
+        }
+    }
     removed_ = uniform.getOrDefault<label>("removedParticles", 0);
     outflow_ = uniform.getOrDefault<label>("outflowParticles", 0);
     // From the state the run first started from, kept in every time folder: a restart from
@@ -494,6 +499,9 @@ void MpsSolver::correct()
     const GradientForm form{schemes_.gradient, schemes_.gradientCorrection, rho_ * bodyForce_.norm()};
     StepContext context = stepContext(search_->neighbours());
     numerics::correct(context, form, {gradientMask_, minimumMask_, fluidMask}, startPositions_, pressureGradient_);
+    for (Model* model : models_->at(Stage::motion)) {
+        model->respond(context, bodyForce_, wallAccelerations_);
+    }
 }
 
 void MpsSolver::shift()
@@ -612,7 +620,7 @@ void MpsSolver::checkRunaway() const
 void MpsSolver::callFunctionObjects(void (FunctionObject::*call)(const ParticleState&))
 {
     const SolverStep step{kernel_, currentNeighbours(), nStar_, freeSurface_, lastSolve_.iterations,
-                          lastSolve_.converged, removed_, outflow_};
+                          lastSolve_.converged, removed_, outflow_, models_.get()};
     const ParticleState state{runTime_.value(), runTime_.timeIndex(), runTime_.deltaT(), particles_, &step};
     for (const auto& object : functionObjects_) {
         (object.get()->*call)(state);
@@ -631,6 +639,12 @@ void MpsSolver::write()
         uniform.set<label>("removedParticles", removed_);
         uniform.set<label>("outflowParticles", outflow_);
         uniform.set<scalar>("defaultMaxSpeed", std::isfinite(defaultMaxSpeed_) ? defaultMaxSpeed_ : 0);
+        for (const auto& model : models_->models()) {
+            model->writeState(uniform.setDict(model->name()));
+            if (uniform.subDict(model->name()).empty()) {
+                uniform.remove(model->name());
+            }
+        }
         const ControlDict& control = runTime_.control();
         writeTimeFolder(case_, name, particles_, uniform,
                         TimeFolderWriteOptions{control.writeFormat, control.writePrecision});
