@@ -26,6 +26,10 @@ Description
                           (per step), and the first-impact peak and the mean load after it
                           after the noise figure's low-pass, against the digitised
                           measurement.
+    waveMaker(folder)     the piston wave maker: the wave height at each gauge (twice the
+                          amplitude of the piston's frequency in the surface elevation,
+                          fitted over the whole periods between the wave train's arrival
+                          and the far end's reflection) against linear wave-maker theory.
     Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
 
 Usage
@@ -35,6 +39,7 @@ Usage
 
 import math
 import os
+import re
 
 import metrics
 import readers
@@ -164,6 +169,50 @@ def hydrostatic(folder, depth=HYDROSTATIC_DEPTH):
             "probeErrors": probe_errors,
             "speedRms": math.sqrt(sum(s * s for s in speeds) / len(speeds)),
             "speedScale": math.sqrt(G * depth)}
+
+
+WAVE_MAKER_DEPTH = 0.25   # m, still-water depth of tutorials/waveMaker
+WAVE_MAKER_LENGTH = 6.0   # m, from the piston's mean position to the far wall
+
+
+def waveMaker_window(x, period, ramp_time, run_end, depth=WAVE_MAKER_DEPTH, length=WAVE_MAKER_LENGTH):
+    """The whole periods at gauge x with the steady wave train: from the ramp's end plus the
+    travel at the group velocity and one more period (the front is spread over a few
+    periods), to the return of the far end's reflection less one period, or the run's end."""
+    cg = metrics.group_velocity(period, depth)
+    start = ramp_time + x / cg + period
+    end = min((2 * length - x) / cg - period, run_end)
+    whole = math.floor((end - start) / period)
+    return start, start + whole * period
+
+
+def waveMaker_settings(folder):
+    """(stroke S, period T, rampTime) of the run's piston, from its constant/mpsModels."""
+    with open(os.path.join(folder, "constant", "mpsModels")) as stream:
+        text = stream.read()
+
+    def value(key):
+        match = re.search(r"^\s*%s\s+([^;]+);" % key, text, re.MULTILINE)
+        if not match:
+            raise KeyError("%s/constant/mpsModels: no '%s' entry" % (folder, key))
+        return match.group(1).strip()
+    amplitude = float(value("amplitude").strip("()").split()[0])
+    return 2 * amplitude, 2 * math.pi / float(value("omega")), float(value("rampTime"))
+
+
+def waveMaker(folder):
+    stroke, period, ramp_time = waveMaker_settings(folder)
+    t, heights = readers.sampler_series(folder, "gauges", "height")
+    gauges = [x for x, _y, _z in readers.probe_locations(folder, "gauges", "height")]
+    expected = metrics.piston_height_ratio(period, WAVE_MAKER_DEPTH) * stroke
+    rows = []
+    for x, series in zip(gauges, heights):
+        start, end = waveMaker_window(x, period, ramp_time, t[-1])
+        height = 2 * metrics.harmonic_amplitude(t, series, period, start, end)
+        rows.append({"x": x, "window": (start, end), "height": height,
+                     "error": height / expected - 1})
+    return {"stroke": stroke, "period": period, "expected": expected, "gauges": rows,
+            "series": (t, heights), "kh": metrics.wave_number(period, WAVE_MAKER_DEPTH) * WAVE_MAKER_DEPTH}
 
 
 def sloshing_mode(folder):

@@ -115,6 +115,51 @@ def sloshing_first_mode_period(length, depth, g=9.81):
     return 2 * math.pi / math.sqrt(g * k * math.tanh(k * depth))
 
 
+def wave_number(period, depth, g=9.81):
+    """k of linear waves of this period in water this deep: omega^2 = g k tanh(k h), by
+    fixed-point iteration from the deep-water value."""
+    omega = 2 * math.pi / period
+    k = omega * omega / g
+    for _ in range(200):
+        k = omega * omega / (g * math.tanh(k * depth))
+    return k
+
+
+def piston_height_ratio(period, depth, g=9.81):
+    """Wave height over piston stroke of linear wave-maker theory (Dean & Dalrymple,
+    "Water wave mechanics for engineers and scientists", 1991, section 6.2):
+    H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh)."""
+    kh2 = 2 * wave_number(period, depth, g) * depth
+    return 2 * (math.cosh(kh2) - 1) / (math.sinh(kh2) + kh2)
+
+
+def group_velocity(period, depth, g=9.81):
+    """c_g = (omega/k) (1 + 2kh / sinh 2kh) / 2: the speed the front of a wave train moves at."""
+    k = wave_number(period, depth, g)
+    kh2 = 2 * k * depth
+    return 2 * math.pi / period / k * 0.5 * (1 + kh2 / math.sinh(kh2))
+
+
+def harmonic_amplitude(t, y, period, start, end):
+    """The amplitude of the series' component at this period over [start, end]: the least-
+    squares fit of mean + a cos(omega t) + b sin(omega t) to the samples, sqrt(a^2 + b^2).
+    Over whole periods it leaves out the mean and the higher harmonics of a steep wave."""
+    omega = 2 * math.pi / period
+    rows = [(1.0, math.cos(omega * tk), math.sin(omega * tk), yk) for tk, yk in zip(t, y) if start <= tk <= end]
+    if len(rows) < 4:
+        raise ValueError("too few samples in [%g, %g]" % (start, end))
+    # Normal equations of the 3-parameter fit, solved by Gaussian elimination.
+    a = [[sum(r[i] * r[j] for r in rows) for j in range(3)] + [sum(r[i] * r[3] for r in rows)] for i in range(3)]
+    for i in range(3):
+        for j in range(i + 1, 3):
+            f = a[j][i] / a[i][i]
+            a[j] = [x - f * y for x, y in zip(a[j], a[i])]
+    c = [0.0, 0.0, 0.0]
+    for i in (2, 1, 0):
+        c[i] = (a[i][3] - sum(a[i][j] * c[j] for j in range(i + 1, 3))) / a[i][i]
+    return math.hypot(c[1], c[2])
+
+
 def time_average(t, y, start, end):
     """Mean of the piecewise-linear series over [start, end] (clipped to the series), by the
     trapezoidal rule, so uneven time steps are weighted by their length."""
