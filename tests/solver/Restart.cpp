@@ -2,7 +2,7 @@
 // bit for bit:
 // with the default neighbour search (a Verlet list, rebuilt from scratch at the restart)
 // and the default method, with the stabilised set, with a time-dependent frame
-// acceleration, with walls moving as a rigid body, in binary and in ascii time folders, with either Courant speed, and in 3D;
+// acceleration, with walls moving as a rigid body or floating, in binary and in ascii time folders, with either Courant speed, and in 3D;
 // and with the same runaway limit.
 
 #include "TankCase.hpp"
@@ -142,6 +142,18 @@ TEST_CASE("restart with the defaults, the stabilised set, a moving frame and bot
                                            "amplitude (0.02 0.01 0); angleAmplitude 8; origin (0.06 0 0); "
                                            "omega 20; } }\n";
         checkRestart("rigidBodies", files, initial, spec.l0);
+    }
+    SECTION("the tank floating (falling with its water, tipped by it): its state continues from uniform/time")
+    {
+        files.text["constant/mpsModels"] = "models (gravity rigidBodies shifting collision);\n"
+                                           "rigidBodiesCoeffs { tank { shapes (tank); motion floating; "
+                                           "density 3000; centreOfMass (0.09 0.05 0); } }\n";
+        checkRestart("floating", files, initial, spec.l0);
+        const auto once = test::scratchCase("restart-once-floating");
+        const auto split = test::scratchCase("restart-split-floating");
+        CHECK(readUniformTime(Case(once), "0.06").subDict("rigidBodies").toString() ==
+              readUniformTime(Case(split), "0.06").subDict("rigidBodies").toString());
+        CHECK(readUniformTime(Case(once), "0.06").subDict("rigidBodies").subDict("tank").found("centre"));
     }
 }
 

@@ -30,6 +30,12 @@ Description
                           amplitude of the piston's frequency in the surface elevation,
                           fitted over the whole periods between the wave train's arrival
                           and the far end's reflection) against linear wave-maker theory.
+    floatingBox(folder)   the floating box: its draft below the still-water level (the
+                          surface particles' centres, where p = 0, from the gauges far
+                          from the box) against the draft of its weight, the largest
+                          speed, roll and the step-to-step scatter of the water's force,
+                          and the heave period from the first crossings of the final
+                          draft against two estimates, without and with an added mass.
     Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
 
 Usage
@@ -213,6 +219,48 @@ def waveMaker(folder):
                      "error": height / expected - 1})
     return {"stroke": stroke, "period": period, "expected": expected, "gauges": rows,
             "series": (t, heights), "kh": metrics.wave_number(period, WAVE_MAKER_DEPTH) * WAVE_MAKER_DEPTH}
+
+
+FLOATING_BOX = {"width": 0.2, "height": 0.09, "density": 500.0}  # tutorials/floatingBox
+
+
+def floatingBox(folder, settle=1.5):
+    """`settle`: the time after which the box is taken to be at rest (the mean draft)."""
+    box = FLOATING_BOX
+    l0 = case_l0(folder)
+    state = readers.rigid_body_state(folder, "bodies", "box")
+    t = state["t"]
+    bottom = [c[1] - box["height"] / 2 for c in state["centre"]]
+    t_g, heights = readers.sampler_series(folder, "gauges", "height")
+    # The p = 0 level: the gauges read the top particles' tops, l0/2 above their centres.
+    level = [sum(h[k] for h in heights) / len(heights) - l0 / 2 for k in range(len(t_g))]
+    level_at = [metrics.interpolate(t_g, level, tk) for tk in t]
+    draft = [lv - b for lv, b in zip(level_at, bottom)]
+    expected = box["density"] / HYDROSTATIC_RHO * box["height"]
+    late = [d for tk, d in zip(t, draft) if tk >= settle]
+    final = sum(late) / len(late)
+    # Heave period: the mean spacing of the crossings of the final draft, twice.
+    crossings = []
+    for k in range(1, len(t)):
+        a, b = draft[k - 1] - final, draft[k] - final
+        if a * b < 0:
+            crossings.append(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a))
+    period = (2 * (crossings[min(3, len(crossings) - 1)] - crossings[0]) / min(3, len(crossings) - 1)
+              if len(crossings) >= 2 else math.nan)
+    mass = box["density"] * box["width"] * box["height"]
+    stiffness = HYDROSTATIC_RHO * G * box["width"]
+    added = HYDROSTATIC_RHO * math.pi * box["width"] ** 2 / 8  # half a circle of the beam's diameter
+    forces = [f[1] for f in state["force"]]
+    jumps = [b - a for a, b in zip(forces, forces[1:])]
+    return {"t": t, "draft": draft, "expected": expected, "finalDraft": final,
+            "finalError": final / expected - 1,
+            "maxSpeed": max(math.hypot(u[0], u[1]) for u in state["U"]),
+            "maxSpeedLate": max(math.hypot(u[0], u[1]) for tk, u in zip(t, state["U"]) if tk >= settle),
+            "maxRoll": max(abs(r[2]) for r in state["rotation"]),
+            "forceScatter": math.sqrt(sum(j * j for j in jumps) / len(jumps)) / (mass * G),
+            "period": period, "periodWithoutAddedMass": 2 * math.pi * math.sqrt(mass / stiffness),
+            "periodWithAddedMass": 2 * math.pi * math.sqrt((mass + added) / stiffness),
+            "speedScale": math.sqrt(G * box["height"])}
 
 
 def sloshing_mode(folder):

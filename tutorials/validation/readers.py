@@ -96,6 +96,22 @@ def sampler_series(case, name, field):
     return times, series
 
 
+def rigid_body_state(case, name, body):
+    """The rows of postProcessing/<name>/<start>/<body>.dat (rigidBodyState), later start
+    folders replacing overlapping times, as a dict of columns: t, centre, rotation, U,
+    omega, force, moment (each vector a list of (x, y, z))."""
+    root = os.path.join(case, "postProcessing", name)
+    rows = []
+    for start in sorted(os.listdir(root), key=float):
+        columns = read_columns(os.path.join(root, start, body + ".dat"))
+        new = list(zip(*columns))
+        rows = [r for r in rows if r[0] < new[0][0]] + new
+    result = {"t": [r[0] for r in rows]}
+    for k, key in enumerate(("centre", "rotation", "U", "omega", "force", "moment")):
+        result[key] = [r[1 + 3 * k:4 + 3 * k] for r in rows]
+    return result
+
+
 def read_l0(path):
     """The `l0 <value>;` entry of a generateDict or constant/lattice."""
     with open(path) as stream:

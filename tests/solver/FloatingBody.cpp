@@ -1,0 +1,158 @@
+// Floating bodies (the rigidBodies model's `motion floating`): a box held fixed under water
+// feels Archimedes' buoyancy, and about a centre of mass off its centroid the moment of
+// it; a box of half the water's density placed at the draft of its weight stays there.
+// Cases made by mpsGenerate: still water 0.2 m deep at l0 = 0.01 m in a tank 1 m wide, the
+// stabilised set with dummy-particle walls (as tutorials/floatingBox).
+
+#include "TankCase.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+using namespace mps;
+
+namespace {
+
+constexpr scalar g = 9.81;
+constexpr scalar rho = 1000;
+
+void writeFile(const std::filesystem::path& root, const std::string& path, const std::string& text)
+{
+    const std::string object = std::filesystem::path(path).filename().string();
+    std::filesystem::create_directories((root / path).parent_path());
+    Dictionary::parse(text, object).writeFile(root / path, "dictionary", object);
+}
+
+// Still water with the wall box `box` (its generateDict entries) floating by `body` (its
+// rigidBodiesCoeffs entries), run to endTime; the body's state every step in
+// postProcessing/bodies/0/box.dat.
+test::RunResult runBox(const std::filesystem::path& root, const std::string& box, const std::string& body,
+                       scalar endTime)
+{
+    std::filesystem::remove_all(root);
+    writeFile(root, "system/generateDict",
+              "l0 0.01;\ndimension 2;\nshapes\n{\n"
+              "tank { type tank; role wall; min (0 0 0); max (1 0.4 0); layers 3; top open; }\n"
+              "box { type box; role wall; " + box + " }\n"
+              "water { type box; role fluid; min (0 0 0); max (1 0.2 0); }\n}\n");
+    writeFile(root, "constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n");
+    writeFile(root, "constant/physicalProperties", "rho 1000;\n");
+    writeFile(root, "constant/mpsModels",
+              "#includeEtc \"caseDicts/stabilised/mpsModels\"\n"
+              "models (gravity rigidBodies collision shifting);\n"
+              "rigidBodiesCoeffs { box { shapes (box); " + body + " } }\n");
+    std::ostringstream control;
+    control << "#includeEtc \"caseDicts/stabilised/controlDict\"\n"
+            << "startFrom latestTime;\nstartTime 0;\nstopAt endTime;\nendTime " << endTime << ";\n"
+            << "deltaT 0.001;\nwriteControl adjustableRunTime;\nwriteInterval " << endTime << ";\n"
+            << "writeFormat binary;\nwritePrecision 10;\ntimeFormat general;\ntimePrecision 6;\n"
+            << "adjustTimeStep yes;\nmaxCo 0.2;\nmaxDeltaT 0.001;\n"
+            << "functions { bodies { type rigidBodyState; } }\n";
+    writeFile(root, "system/controlDict", control.str());
+    writeFile(root, "system/mpsSchemes",
+              "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\nwallBoundary dummyParticles;\n");
+    writeFile(root, "system/mpsSolution",
+              "pressure { solver PCG; preconditioner diagonal; tolerance 1e-9; maxIter 2000; maxFailures 10; }\n");
+    const auto generated = test::runTool("mpsGenerate", root);
+    INFO(generated.tail());
+    REQUIRE(generated.exitCode == 0);
+    return test::runTool("mpsSolve", root);
+}
+
+// The rows of the body's state file: time, centre, rotation, U, omega, force, moment.
+std::vector<std::vector<scalar>> stateRows(const std::filesystem::path& root)
+{
+    std::ifstream in(root / "postProcessing" / "bodies" / "0" / "box.dat");
+    std::vector<std::vector<scalar>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        std::istringstream words(line);
+        std::vector<scalar> row;
+        scalar value;
+        while (words >> value) {
+            row.push_back(value);
+        }
+        REQUIRE(row.size() == 19);
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+// Mean of column `c` over the rows after `start`.
+scalar meanAfter(const std::vector<std::vector<scalar>>& rows, std::size_t c, scalar start)
+{
+    scalar sum = 0;
+    int count = 0;
+    for (const auto& row : rows) {
+        if (row[0] >= start) {
+            sum += row[c];
+            ++count;
+        }
+    }
+    return sum / count;
+}
+
+} // namespace
+
+TEST_CASE("a box held under still water feels Archimedes' buoyancy", "[solver][rigidBodies][floating]")
+{
+    // 0.1 m x 0.05 m (50 cells), its top 0.05 m under the surface, held by its constraints;
+    // the water settles within 0.1 s (tests/solver/StillTank.cpp), the force is averaged after.
+    const scalar buoyancy = rho * g * 0.1 * 0.05;
+    const std::string hold = "fixedTranslation (x y); fixedRotation yes;";
+    const std::string box = "min (0.45 0.1 0); max (0.55 0.15 0);";
+    SECTION("about its centroid: the weight of the water it displaces and no moment")
+    {
+        const auto root = test::scratchCase("submergedBox");
+        const auto run = runBox(root, box, "motion floating; density 2000; " + hold, 0.3);
+        INFO(run.tail());
+        REQUIRE(run.exitCode == 0);
+        const auto rows = stateRows(root);
+        CHECK(std::abs(meanAfter(rows, 14, 0.1) / buoyancy - 1) < 0.02);
+        CHECK(std::abs(meanAfter(rows, 13, 0.1)) < 0.01 * buoyancy);
+        CHECK(std::abs(meanAfter(rows, 18, 0.1)) < 0.01 * buoyancy * 0.05);
+        CHECK(rows.back()[2] == Approx(0.125).margin(1e-12));  // held where it was made
+    }
+    SECTION("about a centre of mass 2 cm left of the centroid: the moment of the buoyancy")
+    {
+        const auto root = test::scratchCase("submergedBoxMoment");
+        const auto run = runBox(root, box, "motion floating; density 2000; centreOfMass (0.48 0.125 0); " + hold, 0.3);
+        INFO(run.tail());
+        REQUIRE(run.exitCode == 0);
+        const auto rows = stateRows(root);
+        // r x F with r = (0.02, 0) from the centre of mass to the centroid and F = (0, B).
+        CHECK(std::abs(meanAfter(rows, 18, 0.1) / (0.02 * buoyancy) - 1) < 0.02);
+    }
+}
+
+TEST_CASE("a box of half the water's density at the draft of its weight stays there", "[solver][rigidBodies][floating]")
+{
+    // 0.1 m x 0.05 m at density 500: draft 0.025 m below the surface particles' centres
+    // (p = 0 there, l0/2 below the water box's top), so its bottom is at y = 0.17 m.
+    const auto root = test::scratchCase("floatingBox");
+    const auto run = runBox(root, "min (0.45 0.17 0); max (0.55 0.22 0);", "motion floating; density 500;", 1.0);
+    INFO(run.tail());
+    REQUIRE(run.exitCode == 0);
+    const auto rows = stateRows(root);
+    scalar lowest = 1, highest = 0, fastest = 0, roll = 0;
+    for (const auto& row : rows) {
+        lowest = std::min(lowest, row[2]);
+        highest = std::max(highest, row[2]);
+        fastest = std::max(fastest, std::hypot(row[7], row[8]));
+        roll = std::max(roll, std::abs(row[6]));
+    }
+    // The centre stays within 2 % of the draft (0.5 mm) of 0.195 m, the box at rest as
+    // still water is (2 % of sqrt(g h)), upright within a degree.
+    CHECK(lowest > 0.195 - 0.02 * 0.025);
+    CHECK(highest < 0.195 + 0.02 * 0.025);
+    CHECK(fastest < 0.02 * std::sqrt(g * 0.05));
+    CHECK(roll < 1);
+    // The water carries its weight.
+    CHECK(std::abs(meanAfter(rows, 14, 0.2) / (500 * g * 0.1 * 0.05) - 1) < 0.02);
+}
