@@ -58,6 +58,8 @@ public:
     PointSampler(std::vector<Vector> points, const PointSamplerSettings& settings);
 
     const std::vector<Vector>& points() const { return points_; }
+    // Samples at these points from the next locate() on (probes moving with a body).
+    void moveTo(std::vector<Vector> points) { points_ = std::move(points); }
     const PointSamplerSettings& settings() const { return settings_; }
     int minParticles() const { return minParticles_; }
 

@@ -11,7 +11,7 @@ namespace {
 std::vector<std::string> probeKeywords()
 {
     auto keywords = numerics::FunctionObject::commonKeywords();
-    keywords.insert(keywords.end(), {"fields", "probeLocations", "method", "radius", "minParticles", "face"});
+    keywords.insert(keywords.end(), {"fields", "probeLocations", "method", "radius", "minParticles", "face", "frame"});
     return keywords;
 }
 
@@ -86,16 +86,26 @@ Probes::Probes(const numerics::FunctionObjectSetup& setup)
       precision_(setup.writePrecision),
       fields_(readFieldNames(setup.dict)),
       sampler_(readLocations(setup.dict, setup.lattice), readSettings(setup.dict, setup.lattice)),
-      face_(readFace(setup.dict, sampler_, setup.lattice))
+      face_(readFace(setup.dict, sampler_, setup.lattice)),
+      frame_(setup.dict, setup.simulationCase),
+      reference_(sampler_.points())
 {
+    if (face_ && frame_.moves()) {
+        throw setup.dict.error("face", "a sensor face does not move with a body; leave out `face` or `frame`");
+    }
 }
 
 std::vector<std::string> Probes::headerNotes() const
 {
     const auto& settings = sampler_.settings();
-    return {"Method " + probeMethods().nameOf(settings.method) + ", radius " +
-            formatValue(settings.radius, precision_) + " m: nan where fewer than " +
-            std::to_string(sampler_.minParticles()) + " fluid particles lie within the radius"};
+    std::vector<std::string> notes{"Method " + probeMethods().nameOf(settings.method) + ", radius " +
+                                   formatValue(settings.radius, precision_) + " m: nan where fewer than " +
+                                   std::to_string(sampler_.minParticles()) +
+                                   " fluid particles lie within the radius"};
+    if (frame_.moves()) {
+        notes.push_back(frame_.note());
+    }
+    return notes;
 }
 
 void Probes::openFiles(const ParticleFields& particles)
@@ -139,6 +149,9 @@ void Probes::sample(const numerics::ParticleState& state)
     const ParticleFields& particles = state.particles;
     if (files_.empty()) {
         openFiles(particles);
+    }
+    if (frame_.moves()) {
+        sampler_.moveTo(frame_.place(reference_, state));
     }
     sampler_.locate(particles);
     const int precision = precision_;

@@ -26,11 +26,13 @@
 //         radius          2.1;              // in l0 (default 2.1, the number-density radius)
 //         minParticles    1;                // optional; default: see post/PointSampler.hpp
 //         face            { diameter 0.0045; normal (-1 0 0); }   // optional, wallSensor only
+//         frame           tank;             // optional: move with this rigid body (BodyFrame.hpp)
 //         writeControl    timeStep;
 //         writeInterval   1;
 //     }
 
 #include "numerics/functionObjects/FunctionObject.hpp"
+#include "post/BodyFrame.hpp"
 #include "post/PointSampler.hpp"
 #include "post/SensorFace.hpp"
 #include "post/SampleFile.hpp"
@@ -62,6 +64,8 @@ private:
     std::vector<std::string> fields_;
     PointSampler sampler_;
     std::optional<SensorFace> face_;
+    BodyFrame frame_;
+    std::vector<Vector> reference_;  // the locations as given (in the frame's reference configuration)
     std::vector<std::unique_ptr<SampleFile>> files_;  // one per field, in fields_ order
     std::vector<std::unique_ptr<SampleFile>> faceFiles_;  // with a face: one per field, in fields_ order
 };

@@ -55,6 +55,8 @@ public:
     WaveGaugeSampler(std::vector<Vector> locations, const WaveGaugeSettings& settings);
 
     const std::vector<Vector>& locations() const { return locations_; }
+    // Samples at these locations from now on (gauges moving with a body).
+    void moveTo(std::vector<Vector> locations) { locations_ = std::move(locations); }
     const WaveGaugeSettings& settings() const { return settings_; }
 
     // The surface height above each location.

@@ -19,7 +19,7 @@ WaveGaugeSettings readSettings(const Dictionary& dict, const CaseLattice& lattic
 {
     auto keywords = numerics::FunctionObject::commonKeywords();
     keywords.insert(keywords.end(),
-                    {"locations", "method", "halfWidth", "connectDistance", "radius", "threshold"});
+                    {"locations", "method", "halfWidth", "connectDistance", "radius", "threshold", "frame"});
     dict.checkKeywords(keywords);
 
     auto settings = WaveGaugeSettings::defaults(lattice.dimension, lattice.l0);
@@ -51,7 +51,9 @@ WaveGauges::WaveGauges(const numerics::FunctionObjectSetup& setup)
       sampler_([&] {
           auto settings = readSettings(setup.dict, setup.lattice);
           return WaveGaugeSampler(readLocations(setup.dict, setup.lattice), settings);
-      }())
+      }()),
+      frame_(setup.dict, setup.simulationCase),
+      reference_(sampler_.locations())
 {
 }
 
@@ -59,10 +61,16 @@ void WaveGauges::sample(const numerics::ParticleState& state)
 {
     if (!file_) {
         const auto& settings = sampler_.settings();
-        const std::string note = "Surface height above the location, method " +
-                                 gaugeMethods().nameOf(settings.method) + "; 0 when dry";
+        std::vector<std::string> notes{"Surface height above the location, method " +
+                                       gaugeMethods().nameOf(settings.method) + "; 0 when dry"};
+        if (frame_.moves()) {
+            notes.push_back(frame_.note());
+        }
         file_ = std::make_unique<SampleFile>(
-            SampleFile::perLocation(folder_ / "height", "Gauge", sampler_.locations(), precision_, {note}));
+            SampleFile::perLocation(folder_ / "height", "Gauge", reference_, precision_, notes));
+    }
+    if (frame_.moves()) {
+        sampler_.moveTo(frame_.place(reference_, state));
     }
     file_->writeRow(state.time, sampler_.heights(state.particles));
 }

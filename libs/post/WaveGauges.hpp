@@ -17,11 +17,13 @@
 //         connectDistance 2.1;         // in l0
 //         radius          2.1;         // numberDensity: support radius, in l0
 //         threshold       0.5;         // numberDensity: fraction of n0
+//         frame           tank;        // optional: move with this rigid body (BodyFrame.hpp)
 //         writeControl    timeStep;
 //         writeInterval   10;
 //     }
 
 #include "numerics/functionObjects/FunctionObject.hpp"
+#include "post/BodyFrame.hpp"
 #include "post/SampleFile.hpp"
 #include "post/WaveGaugeSampler.hpp"
 
@@ -41,6 +43,8 @@ private:
     std::filesystem::path folder_;
     int precision_;
     WaveGaugeSampler sampler_;
+    BodyFrame frame_;
+    std::vector<Vector> reference_;  // the locations as given (in the frame's reference configuration)
     std::unique_ptr<SampleFile> file_;
 };
 

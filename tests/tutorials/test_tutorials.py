@@ -1,7 +1,8 @@
 """The tutorials run to completion on copies with a shorter end time and a coarser l0, each
 showing its key physics: hydrostatic pressure (in 2D and 3D), the impact at P1 (in 2D and
-3D), a surge front that only advances, sloshing at the forcing period, and a surge that
-hits a box read from an STL file. The runs go to a temporary folder."""
+3D), a surge front that only advances, sloshing at the forcing period (with the tank as a
+frame and as moving walls), and a surge that hits a box read from an STL file. The runs
+go to a temporary folder."""
 
 import math
 import os
@@ -137,6 +138,21 @@ class Tutorials(unittest.TestCase):
         left = [h for tk, h in zip(t, heights[0]) if tk > 1.3]
         self.assertGreater(max(left) - min(left), 0.02)   # it oscillates, by centimetres
         self.assertAlmostEqual(m["period"] / forcing, 1.0, delta=0.1)
+
+    def test_sloshing_moving_tank_matches_the_frame(self):
+        # The sloshing tank moved as walls (rigidBodies) gives the flow of the tank as a
+        # moving frame (frameAcceleration): over each of the first two forcing periods the
+        # first-mode elevations differ by less than 15 % of their RMS and peak within 5 %
+        # of each other (the later, breaking periods diverge further, as any two
+        # round-off-different runs of a breaking flow do).
+        frame = variants.run("sloshing", l0=0.01, end_time=4.0)
+        walls = variants.run("sloshingMovingTank", l0=0.01, end_time=4.0)
+        forcing = 2 * math.pi / 4.8332
+        m = caseMetrics.twoRoutes(frame, walls, forcing, (0.0, 2 * forcing))
+        self.assertEqual(len(m["windows"]), 2)
+        for start, difference, largest_frame, largest_walls in m["windows"]:
+            self.assertLess(difference, 0.15, "period from %g s" % start)
+            self.assertAlmostEqual(largest_walls / largest_frame, 1.0, delta=0.05)
 
 
 def box_sites(lower, upper, l0):

@@ -36,6 +36,11 @@ Description
                           speed, roll and the step-to-step scatter of the water's force,
                           and the heave period from the first crossings of the final
                           draft against two estimates, without and with an added mass.
+    twoRoutes(frame, walls, span)
+                          the sloshing tank moved as a frame (body force) and as walls:
+                          RMS difference of their first-mode elevations over each forcing
+                          period of `span` relative to the RMS of the elevation there, and
+                          the periods of both responses.
     Case geometry (H, a, rho) is the tutorials' own: see their system/generateDict.
 
 Usage
@@ -290,6 +295,24 @@ def sloshing(folder, skip=0.0):
     return {"period": period if period is not None else math.nan,
             "mode": (t, mode), "elevation": readers.sampler_series(folder, "gauges", "height"),
             "pressure": (t_p, pressures), "maxima": maxima, "smoothedMaxima": smoothed_maxima}
+
+
+def twoRoutes(frame, walls, period, span):
+    """`frame`, `walls`: the two runs' folders; `period`: the forcing's; `span`: (start, end)."""
+    t_a, a = sloshing_mode(frame)
+    t_b, b = sloshing_mode(walls)
+    windows = []
+    start = span[0]
+    while start + period <= min(span[1], t_a[-1], t_b[-1]) + 1e-9:
+        times = [t for t in t_a if start <= t < start + period]
+        ya = [metrics.interpolate(t_a, a, t) for t in times]
+        yb = [metrics.interpolate(t_b, b, t) for t in times]
+        rms = math.sqrt(sum(y * y for y in ya) / len(ya))
+        difference = math.sqrt(sum((p - q) ** 2 for p, q in zip(ya, yb)) / len(ya))
+        windows.append((start, difference / rms, max(abs(y) for y in ya), max(abs(y) for y in yb)))
+        start += period
+    return {"windows": windows, "frame": sloshing(frame, skip=2 * period),
+            "walls": sloshing(walls, skip=2 * period), "modes": ((t_a, a), (t_b, b))}
 
 
 def damBreak_measured_noise():

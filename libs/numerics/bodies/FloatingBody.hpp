@@ -12,7 +12,9 @@
 //     and a hydrostatic one exactly the weight of the water the cells displace. The
 //     pressure on a face is its particle's, carried the half spacing to the face with the
 //     gradient of rest rho (f - a_wall), as the Neumann wall condition carries it from the
-//     fluid to the wall particle. Dry particles (p = 0, no fluid within reach) add nothing.
+//     fluid to the wall particle. Only faces with water beyond them count (a fluid
+//     neighbour within the number-density radius more than l0/2 out along the face's
+//     normal): not a piston's underside on the bed, nor the dry back of a thin wall.
 //
 //     The fluid's force answers the body's acceleration with the mass of the water that
 //     moves with it (its added mass), one step late in this explicit coupling: a body

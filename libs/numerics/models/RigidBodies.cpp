@@ -164,12 +164,15 @@ void RigidBodies::move(StepContext& context, std::span<Vector> wallAcceleration)
 }
 
 void RigidBodies::pressureForce(const Body& body, const Vector& centre, const Eigen::Matrix3d& rotation,
-                                const ParticleFields& particles, const Vector& bodyForce,
-                                std::span<const Vector> wallAcceleration, scalar rho, Vector& force,
-                                Vector& moment) const
+                                const StepContext& context, const Vector& bodyForce,
+                                std::span<const Vector> wallAcceleration, Vector& force, Vector& moment) const
 {
+    const ParticleFields& particles = context.particles;
+    const NeighbourList& list = context.neighbours;
     const int dimension = lattice_.dimension;
-    const scalar area = std::pow(lattice_.l0, dimension - 1);
+    const scalar l0 = lattice_.l0;
+    const scalar area = std::pow(l0, dimension - 1);
+    const scalar reach = context.kernel.reNumberDensity;
     const auto& types = particles.type();
     const auto& shapes = particles.get<label>(shapeField);
     const auto& reference = particles.get<Vector>(referenceField);
@@ -189,9 +192,20 @@ void RigidBodies::pressureForce(const Body& body, const Vector& centre, const Ei
                 if (body.cells.count(cellKey(reference[i], offset))) {
                     continue;  // inside the body
                 }
+                // Wetted only with water beyond the face: not the side of a piston that
+                // slides on the bed, nor the back of a thin wall the water reaches round.
                 const Vector normal = side * rotation.col(axis);  // outward
-                const Vector toFace = 0.5 * lattice_.l0 * normal;
-                const scalar pFace = p[i] + rho * (bodyForce - wallAcceleration[i]).dot(toFace);
+                bool wet = false;
+                for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1] && !wet; ++k) {
+                    const std::size_t j = list.indices[k];
+                    const Vector d = x[j] - x[i];
+                    wet = types[j] == fluid && d.norm() < reach && d.dot(normal) > 0.5 * l0;
+                }
+                if (!wet) {
+                    continue;
+                }
+                const Vector toFace = 0.5 * l0 * normal;
+                const scalar pFace = p[i] + context.rho * (bodyForce - wallAcceleration[i]).dot(toFace);
                 const Vector faceForce = -pFace * area * normal;
                 force += faceForce;
                 moment += (x[i] + toFace - centre).cross(faceForce);
@@ -209,13 +223,13 @@ void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::sp
         if (body.floating) {
             floating = true;
             const RigidBodyState at = body.floating->predicted(context.deltaT);
-            pressureForce(body, at.centre, at.orientation.toRotationMatrix(), particles, bodyForce, wallAcceleration,
-                          context.rho, body.force, body.moment);
+            pressureForce(body, at.centre, at.orientation.toRotationMatrix(), context, bodyForce, wallAcceleration,
+                          body.force, body.moment);
             body.floating->advance(body.force, body.moment, bodyForce, context.rho, context.deltaT);
         } else {
             const RigidMotionState at = body.motion->at(context.time + context.deltaT);
-            pressureForce(body, at.origin + at.displacement, at.rotation, particles, bodyForce, wallAcceleration,
-                          context.rho, body.force, body.moment);
+            pressureForce(body, at.origin + at.displacement, at.rotation, context, bodyForce, wallAcceleration,
+                          body.force, body.moment);
         }
     }
     if (!floating) {
@@ -248,6 +262,23 @@ RigidBodies::Pose RigidBodies::pose(std::size_t b, scalar time) const
     const RigidMotionState state = body.motion->at(time);
     const Eigen::AngleAxisd turn(state.rotation);
     return {state.origin + state.displacement, turn.angle() * turn.axis(), state.velocity, state.angularVelocity};
+}
+
+Vector RigidBodies::place(std::size_t b, const Vector& reference, scalar time) const
+{
+    const Body& body = bodies_[b];
+    return body.floating ? body.floating->position(body.floating->state(), reference)
+                         : body.motion->at(time).position(reference);
+}
+
+int RigidBodies::find(const std::string& bodyName) const
+{
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        if (bodies_[b].name == bodyName) {
+            return static_cast<int>(b);
+        }
+    }
+    return -1;
 }
 
 void RigidBodies::writeState(Dictionary& dict) const

@@ -79,6 +79,10 @@ public:
         Vector centre, rotation, velocity, angularVelocity;
     };
     Pose pose(std::size_t b, scalar time) const;
+    // Where the point of body b's reference configuration is at `time` (a floating body:
+    // at the end of the last step); the index of the body named so, or -1.
+    Vector place(std::size_t b, const Vector& reference, scalar time) const;
+    int find(const std::string& bodyName) const;
 
 private:
     // Registers position0 where the start's time folder has none, and sets up the
@@ -90,8 +94,8 @@ private:
     // The fluid's pressure force and moment (about `centre`) on a body turned by `rotation`
     // from its reference configuration.
     void pressureForce(const Body& body, const Vector& centre, const Eigen::Matrix3d& rotation,
-                       const ParticleFields& particles, const Vector& bodyForce,
-                       std::span<const Vector> wallAcceleration, scalar rho, Vector& force, Vector& moment) const;
+                       const StepContext& context, const Vector& bodyForce,
+                       std::span<const Vector> wallAcceleration, Vector& force, Vector& moment) const;
 
     CaseLattice lattice_;
     std::vector<Body> bodies_;

@@ -1,0 +1,39 @@
+#pragma once
+// Description
+//     Sampling locations that move with a rigid body (the rigidBodies model's, by the
+//     `frame` keyword of a probes or waveGauges entry): the locations are given where they
+//     are in the body's reference configuration (as generated) and follow its motion, as a
+//     sensor on a moving tank's wall or a gauge in it does. Without `frame` they stay put.
+//     The bodies' motion is known inside mpsSolve only: over written time folders
+//     (mpsProbes) a framed sampler is an error.
+//
+// Usage (system/controlDict, functions)
+//     gauges { type waveGauges; locations ((0.02 0 0) (0.59 0 0)); frame tank; }
+
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "numerics/functionObjects/FunctionObject.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mps::post {
+
+class BodyFrame {
+public:
+    // Reads `frame`; the body must be one of constant/mpsModels' rigidBodiesCoeffs.
+    BodyFrame(const Dictionary& dict, const Case& simulationCase);
+
+    bool moves() const { return body_.has_value(); }
+    // The header line that says so, for the sample files.
+    std::string note() const { return "Locations in the frame of body " + body_.value_or("") + ", moving with it"; }
+    // The locations where the body has taken them in this state.
+    std::vector<Vector> place(const std::vector<Vector>& reference, const numerics::ParticleState& state) const;
+
+private:
+    std::optional<std::string> body_;
+    std::optional<Error> outsideSolver_;  // at the entry's line, thrown over time folders
+};
+
+} // namespace mps::post
