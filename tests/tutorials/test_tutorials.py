@@ -1,8 +1,8 @@
 """The tutorials run to completion on copies with a shorter end time and a coarser l0, each
 showing its key physics: hydrostatic pressure (in 2D and 3D), the impact at P1 (in 2D and
 3D), a surge front that only advances, sloshing at the forcing period (with the tank as a
-frame and as moving walls), and a surge that hits a box read from an STL file. The runs
-go to a temporary folder."""
+frame and as moving walls), a piston's waves against wave-maker theory, and a surge that
+hits a box read from an STL file. The runs go to a temporary folder."""
 
 import math
 import os
@@ -153,6 +153,31 @@ class Tutorials(unittest.TestCase):
         for start, difference, largest_frame, largest_walls in m["windows"]:
             self.assertLess(difference, 0.15, "period from %g s" % start)
             self.assertAlmostEqual(largest_walls / largest_frame, 1.0, delta=0.05)
+
+    def test_wave_maker_makes_the_theory_s_wave(self):
+        # At l0 = 0.02 (12 particles over the depth) in a 3 m flume, the piston three
+        # particles thick: the wave at 0.5 m, between the wave train's arrival and the far
+        # wall's reflection, within 25 % of linear wave-maker theory's height (17.7 % low on
+        # 21 December 2026; 6 % at the tutorial's l0 = 0.01, docs/validation.md), and no
+        # higher than it; the water neither lost nor leaking past the piston.
+        def shorter(text):
+            for old, new in (("max     (6 0.45 0);", "max     (3 0.45 0);"),
+                             ("max     (6 0.25 0);", "max     (3 0.25 0);"),
+                             ("min     (-0.03 0 0);", "min     (-0.06 0 0);")):
+                if old not in text:
+                    raise KeyError("waveMaker system/generateDict: no '%s'" % old)
+                text = text.replace(old, new)
+            return text
+        folder = variants.run("waveMaker", l0=0.02, end_time=4.6, label="short",
+                              extra_changes={"system/generateDict": shorter,
+                                             "system/controlDict": {"maxDeltaT": "0.002"}})
+        m = caseMetrics.waveMaker(folder)
+        near = m["gauges"][0]
+        self.assertEqual(near["x"], 0.5)
+        self.assertGreater(near["window"][1] - near["window"][0], 1.5)  # whole periods fitted
+        self.assertGreater(near["error"], -0.25)
+        self.assertLess(near["error"], 0.05)
+        self.assertEqual(readers.read_solver_log(os.path.join(folder, "log.mpsSolve"))["removed"], 0)
 
 
 def box_sites(lower, upper, l0):

@@ -182,11 +182,24 @@ def hydrostatic(folder, depth=HYDROSTATIC_DEPTH):
             "speedScale": math.sqrt(G * depth)}
 
 
-WAVE_MAKER_DEPTH = 0.25   # m, still-water depth of tutorials/waveMaker
-WAVE_MAKER_LENGTH = 6.0   # m, from the piston's mean position to the far wall
+def waveMaker_geometry(folder):
+    """(depth, length) of a waveMaker run from its system/generateDict: the water box's
+    height as its lattice cells fill it (the cells whose centres lie inside), and the flume's
+    length from the piston's mean position (x = 0) to the far wall."""
+    with open(os.path.join(folder, "system", "generateDict")) as stream:
+        text = stream.read()
+    l0 = case_l0(folder)
+
+    def upper(shape):
+        match = re.search(r"\b%s\s*\{[^}]*?\bmax\s*\(([^)]*)\)" % shape, text)
+        if not match:
+            raise KeyError("%s/system/generateDict: no '%s' shape with a max" % (folder, shape))
+        return [float(word) for word in match.group(1).split()]
+    depth = math.floor(upper("water")[1] / l0 + 1e-9) * l0
+    return depth, upper("flume")[0]
 
 
-def waveMaker_window(x, period, ramp_time, run_end, depth=WAVE_MAKER_DEPTH, length=WAVE_MAKER_LENGTH):
+def waveMaker_window(x, period, ramp_time, run_end, depth, length):
     """The whole periods at gauge x with the steady wave train: from the ramp's end plus the
     travel at the group velocity and one more period (the front is spread over a few
     periods), to the return of the far end's reflection less one period, or the run's end."""
@@ -213,17 +226,18 @@ def waveMaker_settings(folder):
 
 def waveMaker(folder):
     stroke, period, ramp_time = waveMaker_settings(folder)
+    depth, length = waveMaker_geometry(folder)
     t, heights = readers.sampler_series(folder, "gauges", "height")
     gauges = [x for x, _y, _z in readers.probe_locations(folder, "gauges", "height")]
-    expected = metrics.piston_height_ratio(period, WAVE_MAKER_DEPTH) * stroke
+    expected = metrics.piston_height_ratio(period, depth) * stroke
     rows = []
     for x, series in zip(gauges, heights):
-        start, end = waveMaker_window(x, period, ramp_time, t[-1])
+        start, end = waveMaker_window(x, period, ramp_time, t[-1], depth, length)
         height = 2 * metrics.harmonic_amplitude(t, series, period, start, end)
         rows.append({"x": x, "window": (start, end), "height": height,
                      "error": height / expected - 1})
-    return {"stroke": stroke, "period": period, "expected": expected, "gauges": rows,
-            "series": (t, heights), "kh": metrics.wave_number(period, WAVE_MAKER_DEPTH) * WAVE_MAKER_DEPTH}
+    return {"stroke": stroke, "period": period, "expected": expected, "gauges": rows, "depth": depth,
+            "series": (t, heights), "kh": metrics.wave_number(period, depth) * depth}
 
 
 FLOATING_BOX = {"width": 0.2, "height": 0.09, "density": 500.0}  # tutorials/floatingBox
