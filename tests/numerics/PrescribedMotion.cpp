@@ -230,6 +230,18 @@ TEST_CASE("rigidBodies input errors", "[motion][rigidBodies][errors]")
                       Catch::Contains("already moves with body 'a'"));
     CHECK_THROWS_WITH(make("a { shapes (tank); motion sinusoidal; amplitude (0.1 0 0); omega 1; speed 3; }"),
                       Catch::Contains("speed"));
+    // A floating body needs a mass: given, or from a density.
+    CHECK_THROWS_WITH(make("a\n{\n    shapes (tank);\n    motion floating;\n}"),
+                      Catch::Contains("rigidBodiesCoeffs:4") && Catch::Contains("either its mass (kg) or its density"));
+    CHECK_THROWS_WITH(make("a { shapes (tank); motion floating; mass 2; density 500; }"),
+                      Catch::Contains("either its mass (kg) or its density"));
+    CHECK_THROWS_WITH(make("a\n{\n    shapes (tank);\n    motion floating;\n    density -5;\n}"),
+                      Catch::Contains("rigidBodiesCoeffs:5") && Catch::Contains("density must be positive"));
+    CHECK_THROWS_WITH(make("a { shapes (tank); motion floating; mass 0; }"), Catch::Contains("mass must be positive"));
+    CHECK_THROWS_WITH(make("a { shapes (tank); motion floating; mass 1; fixedTranslation (x w); }"),
+                      Catch::Contains("expected axes x, y or z, not 'w'"));
+    CHECK_THROWS_WITH(make("a { shapes (tank); motion floating; mass 1; addedMassCoefficient -1; }"),
+                      Catch::Contains("must not be negative"));
 
     // A fluid shape cannot be a body.
     RigidBodies bodies(ModelSetup{

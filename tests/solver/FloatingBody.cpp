@@ -26,18 +26,24 @@ void writeFile(const std::filesystem::path& root, const std::string& path, const
     Dictionary::parse(text, object).writeFile(root / path, "dictionary", object);
 }
 
-// Still water with the wall box `box` (its generateDict entries) floating by `body` (its
+// 2D: still water 0.2 m deep in a tank 1 m wide at l0 = 0.01 m, with the wall box `box`
+// (its generateDict entries).
+std::string stillWater2D(const std::string& box)
+{
+    return "l0 0.01;\ndimension 2;\nshapes\n{\n"
+           "tank { type tank; role wall; min (0 0 0); max (1 0.4 0); layers 3; top open; }\n"
+           "box { type box; role wall; " + box + " }\n"
+           "water { type box; role fluid; min (0 0 0); max (1 0.2 0); }\n}\n";
+}
+
+// The case of generateDict `geometry` (with a shape `box`) floating the box by `body` (its
 // rigidBodiesCoeffs entries), run to endTime; the body's state every step in
 // postProcessing/bodies/0/box.dat.
-test::RunResult runBox(const std::filesystem::path& root, const std::string& box, const std::string& body,
+test::RunResult runBox(const std::filesystem::path& root, const std::string& geometry, const std::string& body,
                        scalar endTime)
 {
     std::filesystem::remove_all(root);
-    writeFile(root, "system/generateDict",
-              "l0 0.01;\ndimension 2;\nshapes\n{\n"
-              "tank { type tank; role wall; min (0 0 0); max (1 0.4 0); layers 3; top open; }\n"
-              "box { type box; role wall; " + box + " }\n"
-              "water { type box; role fluid; min (0 0 0); max (1 0.2 0); }\n}\n");
+    writeFile(root, "system/generateDict", geometry);
     writeFile(root, "constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n");
     writeFile(root, "constant/physicalProperties", "rho 1000;\n");
     writeFile(root, "constant/mpsModels",
@@ -110,7 +116,7 @@ TEST_CASE("a box held under still water feels Archimedes' buoyancy", "[solver][r
     SECTION("about its centroid: the weight of the water it displaces and no moment")
     {
         const auto root = test::scratchCase("submergedBox");
-        const auto run = runBox(root, box, "motion floating; density 2000; " + hold, 0.3);
+        const auto run = runBox(root, stillWater2D(box), "motion floating; density 2000; " + hold, 0.3);
         INFO(run.tail());
         REQUIRE(run.exitCode == 0);
         const auto rows = stateRows(root);
@@ -122,12 +128,34 @@ TEST_CASE("a box held under still water feels Archimedes' buoyancy", "[solver][r
     SECTION("about a centre of mass 2 cm left of the centroid: the moment of the buoyancy")
     {
         const auto root = test::scratchCase("submergedBoxMoment");
-        const auto run = runBox(root, box, "motion floating; density 2000; centreOfMass (0.48 0.125 0); " + hold, 0.3);
+        const auto run = runBox(root, stillWater2D(box),
+                                "motion floating; density 2000; centreOfMass (0.48 0.125 0); " + hold, 0.3);
         INFO(run.tail());
         REQUIRE(run.exitCode == 0);
         const auto rows = stateRows(root);
         // r x F with r = (0.02, 0) from the centre of mass to the centroid and F = (0, B).
         CHECK(std::abs(meanAfter(rows, 18, 0.1) / (0.02 * buoyancy) - 1) < 0.02);
+    }
+    SECTION("in 3D: a box 0.08 x 0.06 x 0.08 m (48 cells at l0 = 0.02 m) under 0.08 m of water")
+    {
+        const auto root = test::scratchCase("submergedBox3D");
+        const std::string geometry =
+            "l0 0.02;\ndimension 3;\nshapes\n{\n"
+            "tank { type tank; role wall; min (0 0 0); max (0.4 0.4 0.2); layers 3; top open; }\n"
+            "box { type box; role wall; min (0.16 0.06 0.06); max (0.24 0.12 0.14); }\n"
+            "water { type box; role fluid; min (0 0 0); max (0.4 0.2 0.2); }\n}\n";
+        const auto run = runBox(root, geometry, "motion floating; density 2000; " + hold, 0.3);
+        INFO(run.tail());
+        REQUIRE(run.exitCode == 0);
+        const auto rows = stateRows(root);
+        const scalar buoyancy3D = rho * g * 0.08 * 0.06 * 0.08;
+        CHECK(std::abs(meanAfter(rows, 14, 0.1) / buoyancy3D - 1) < 0.02);
+        for (const std::size_t c : {13, 15}) {
+            CHECK(std::abs(meanAfter(rows, c, 0.1)) < 0.01 * buoyancy3D);
+        }
+        for (const std::size_t c : {16, 17, 18}) {
+            CHECK(std::abs(meanAfter(rows, c, 0.1)) < 0.01 * buoyancy3D * 0.08);
+        }
     }
 }
 
@@ -136,7 +164,8 @@ TEST_CASE("a box of half the water's density at the draft of its weight stays th
     // 0.1 m x 0.05 m at density 500: draft 0.025 m below the surface particles' centres
     // (p = 0 there, l0/2 below the water box's top), so its bottom is at y = 0.17 m.
     const auto root = test::scratchCase("floatingBox");
-    const auto run = runBox(root, "min (0.45 0.17 0); max (0.55 0.22 0);", "motion floating; density 500;", 1.0);
+    const auto run = runBox(root, stillWater2D("min (0.45 0.17 0); max (0.55 0.22 0);"), "motion floating; density 500;",
+                            1.0);
     INFO(run.tail());
     REQUIRE(run.exitCode == 0);
     const auto rows = stateRows(root);
