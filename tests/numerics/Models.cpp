@@ -1,6 +1,7 @@
 // The models one by one: collision, shifting, frame acceleration, and the model table.
 
 #include "LatticeHelpers.hpp"
+#include "ScratchCase.hpp"
 
 #include "core/Case.hpp"
 #include "numerics/functionObjects/FunctionObject.hpp"
@@ -14,28 +15,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace mps;
 using namespace mps::numerics;
 
 namespace {
-
-struct ScratchCase {
-    std::filesystem::path root;
-    explicit ScratchCase(const std::string& name)
-        : root(std::filesystem::temp_directory_path() /
-               ("mps-test-models-" + std::to_string(::getpid()) + "-" + name))
-    {
-        std::filesystem::remove_all(root);
-        std::filesystem::create_directories(root / "constant");
-    }
-    ~ScratchCase() { std::filesystem::remove_all(root); }
-    void write(const std::string& path, const std::string& text) const
-    {
-        std::ofstream(root / path) << text;
-    }
-};
 
 ParticleFields twoParticles(const Vector& xj, const Vector& ui, const Vector& uj, label typeJ)
 {
@@ -161,7 +145,7 @@ TEST_CASE("an unknown shifting velocity treatment lists the valid ones", "[model
 
 TEST_CASE("frame acceleration from a sine and from a table of the same motion", "[models][frame]")
 {
-    const ScratchCase scratch("frame");
+    const test::ScratchCase scratch("frame");
     const scalar amplitude = 0.05, omega = 4.8332;
     std::ofstream table(scratch.root / "constant" / "motion.dat");
     table.precision(17);
@@ -189,7 +173,7 @@ TEST_CASE("frame acceleration from a sine and from a table of the same motion", 
 
 TEST_CASE("the model table builds only listed models and rejects unknown names", "[models]")
 {
-    const ScratchCase scratch("table");
+    const test::ScratchCase scratch("table");
     scratch.write("constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n");
     scratch.write("constant/mpsModels", "models (gravity shifting);\nshiftingCoeffs { r0 0.9; }\n");
     const Case simulationCase(scratch.root);

@@ -3,6 +3,7 @@
 // samples, the rigidBodies model's placement of a body's particles, and the input errors.
 
 #include "LatticeHelpers.hpp"
+#include "ScratchCase.hpp"
 
 #include "core/Case.hpp"
 #include "core/CaseLattice.hpp"
@@ -15,25 +16,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 using namespace mps;
 using namespace mps::numerics;
 
 namespace {
-
-struct ScratchCase {
-    std::filesystem::path root;
-    explicit ScratchCase(const std::string& name)
-        : root(std::filesystem::temp_directory_path() /
-               ("mps-test-motion-" + std::to_string(::getpid()) + "-" + name))
-    {
-        std::filesystem::remove_all(root);
-        std::filesystem::create_directories(root / "constant");
-    }
-    ~ScratchCase() { std::filesystem::remove_all(root); }
-    void write(const std::string& path, const std::string& text) const { std::ofstream(root / path) << text; }
-};
 
 const KernelConstants kernel2 = KernelConstants::make(2, 0.01, {2.1, 2.1, 4.0});
 const KernelConstants kernel3 = KernelConstants::make(3, 0.01, {2.1, 2.1, 4.0});
@@ -57,7 +44,7 @@ void checkDerivatives(const PrescribedMotion& motion, const Vector& X, scalar t,
 
 TEST_CASE("a sinusoidal motion's velocity and acceleration are the derivatives of its path", "[motion]")
 {
-    const ScratchCase scratch("sine");
+    const test::ScratchCase scratch("motionSine");
     const Case simulationCase(scratch.root);
     const Dictionary dict = Dictionary::parse("motion sinusoidal; amplitude (0.05 0.02 0); angleAmplitude 10; "
                                               "origin (0.3 0.1 0); omega 4; phase 0.3; rampTime 1.5;",
@@ -97,7 +84,7 @@ TEST_CASE("a cubic spline reproduces a cubic's derivatives between its end inter
 
 TEST_CASE("a table replays the sinusoidal motion it samples, rotation included", "[motion]")
 {
-    const ScratchCase scratch("table");
+    const test::ScratchCase scratch("motionTable");
     const scalar amplitude = 0.05, omega = 4, angle = 10;  // degrees
     std::ofstream table(scratch.root / "constant" / "motion.dat");
     table.precision(17);
@@ -130,7 +117,7 @@ TEST_CASE("a table replays the sinusoidal motion it samples, rotation included",
 
 TEST_CASE("motion input errors name the file and line", "[motion][errors]")
 {
-    const ScratchCase scratch("errors");
+    const test::ScratchCase scratch("motionErrors");
     const Case simulationCase(scratch.root);
     scratch.write("constant/ragged.dat", "0 0\n0.1 0.01\n0.2 0.02 0.5\n0.3 0.03\n");
     CHECK_THROWS_WITH(PrescribedMotion::New(Dictionary::parse("motion table; file \"ragged.dat\";", "body"),
@@ -160,7 +147,7 @@ TEST_CASE("motion input errors name the file and line", "[motion][errors]")
 
 TEST_CASE("rigidBodies moves a body's wall and dummy particles rigidly and leaves the rest", "[motion][rigidBodies]")
 {
-    const ScratchCase scratch("model");
+    const test::ScratchCase scratch("motionModel");
     CaseLattice lattice;
     lattice.dimension = 3;
     lattice.l0 = 0.01;
@@ -213,7 +200,7 @@ TEST_CASE("rigidBodies moves a body's wall and dummy particles rigidly and leave
 
 TEST_CASE("rigidBodies input errors", "[motion][rigidBodies][errors]")
 {
-    const ScratchCase scratch("modelErrors");
+    const test::ScratchCase scratch("motionModelErrors");
     CaseLattice lattice;
     lattice.dimension = 2;
     lattice.l0 = 0.01;

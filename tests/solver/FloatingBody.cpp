@@ -5,6 +5,7 @@
 // stabilised set with dummy-particle walls (as tutorials/floatingBox).
 
 #include "TankCase.hpp"
+#include "../RigidBodyStateFile.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -68,26 +69,9 @@ test::RunResult runBox(const std::filesystem::path& root, const std::string& geo
     return test::runTool("mpsSolve", root);
 }
 
-// The rows of the body's state file: time, centre, rotation, U, omega, force, moment.
 std::vector<std::vector<scalar>> stateRows(const std::filesystem::path& root)
 {
-    std::ifstream in(root / "postProcessing" / "bodies" / "0" / "box.dat");
-    std::vector<std::vector<scalar>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') {
-            continue;
-        }
-        std::istringstream words(line);
-        std::vector<scalar> row;
-        scalar value;
-        while (words >> value) {
-            row.push_back(value);
-        }
-        REQUIRE(row.size() == 19);
-        rows.push_back(row);
-    }
-    return rows;
+    return test::rigidBodyStateRows(root / "postProcessing" / "bodies" / "0" / "box.dat");
 }
 
 // Mean of column `c` over the rows after `start`.

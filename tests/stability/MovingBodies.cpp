@@ -14,9 +14,8 @@
 // piston's work. The stabilised set meets every bound.
 
 #include "StabilityBounds.hpp"
+#include "../RigidBodyStateFile.hpp"
 
-#include <fstream>
-#include <sstream>
 
 using namespace mps;
 
@@ -32,28 +31,9 @@ const test::StabilityRun& box(const std::string& settings = "")
     return test::stabilityRun("floatingBody", {"-coarsen", "2"}, settings);
 }
 
-// The rows of a body's rigidBodyState file: time, centre, rotation (deg), U, omega, force, moment.
 std::vector<std::vector<scalar>> bodyRows(const test::StabilityRun& run, const std::string& body)
 {
-    const auto file = run.root / "postProcessing" / "bodies" / "0" / (body + ".dat");
-    std::ifstream in(file);
-    REQUIRE(in);
-    std::vector<std::vector<scalar>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') {
-            continue;
-        }
-        std::istringstream words(line);
-        std::vector<scalar> row;
-        scalar value;
-        while (words >> value) {
-            row.push_back(value);
-        }
-        REQUIRE(row.size() == 19);
-        rows.push_back(row);
-    }
-    return rows;
+    return test::rigidBodyStateRows(run.root / "postProcessing" / "bodies" / "0" / (body + ".dat"));
 }
 
 void checkEnergyWithinPistonWork(const test::StabilityRun& run)

@@ -54,6 +54,21 @@ RigidBodies::RigidBodies(const ModelSetup& setup) : lattice_(CaseLattice::read(s
     }
 }
 
+template <class Visit> void RigidBodies::forEachBodyParticle(ParticleFields& particles, Visit visit) const
+{
+    const auto& types = particles.type();
+    const auto& shapes = particles.get<label>(shapeField);
+    const auto& reference = particles.get<Vector>(referenceField);
+    auto& x = particles.position();
+    auto& u = particles.U();
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        const int b = bodyOf(types[i], shapes[i]);
+        if (b >= 0) {
+            visit(i, static_cast<std::size_t>(b), reference[i], x[i], u[i]);
+        }
+    }
+}
+
 int RigidBodies::bodyOf(label type, label shape) const
 {
     if (type == fluid || shape < 0 || static_cast<std::size_t>(shape) >= bodyOfShape_.size()) {
@@ -139,28 +154,18 @@ void RigidBodies::move(StepContext& context, std::span<Vector> wallAcceleration)
             predicted[b] = bodies_[b].floating->predicted(context.deltaT);
         }
     }
-    const auto& types = particles.type();
-    const auto& shapes = particles.get<label>(shapeField);
-    const auto& reference = particles.get<Vector>(referenceField);
-    auto& x = particles.position();
-    auto& u = particles.U();
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-        const int b = bodyOf(types[i], shapes[i]);
-        if (b < 0) {
-            continue;
-        }
-        const auto k = static_cast<std::size_t>(b);
-        if (bodies_[k].motion) {
-            x[i] = prescribed[k].position(reference[i]);
-            u[i] = prescribed[k].velocityAt(x[i]);
-            wallAcceleration[i] = prescribed[k].accelerationAt(x[i]);
+    forEachBodyParticle(particles, [&](std::size_t i, std::size_t b, const Vector& reference, Vector& x, Vector& u) {
+        if (bodies_[b].motion) {
+            x = prescribed[b].position(reference);
+            u = prescribed[b].velocityAt(x);
+            wallAcceleration[i] = prescribed[b].accelerationAt(x);
         } else {
-            const FloatingBody& body = *bodies_[k].floating;
-            x[i] = body.position(predicted[k], reference[i]);
-            u[i] = body.velocityAt(predicted[k], x[i]);
-            wallAcceleration[i] = body.accelerationAt(predicted[k], x[i]);  // the last step's
+            const FloatingBody& body = *bodies_[b].floating;
+            x = body.position(predicted[b], reference);
+            u = body.velocityAt(predicted[b], x);
+            wallAcceleration[i] = body.accelerationAt(predicted[b], x);  // the last step's
         }
-    }
+    });
 }
 
 void RigidBodies::pressureForce(const Body& body, const Vector& centre, const Eigen::Matrix3d& rotation,
@@ -235,20 +240,12 @@ void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::sp
     if (!floating) {
         return;
     }
-    const auto& types = particles.type();
-    const auto& shapes = particles.get<label>(shapeField);
-    const auto& reference = particles.get<Vector>(referenceField);
-    auto& x = particles.position();
-    auto& u = particles.U();
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-        const int b = bodyOf(types[i], shapes[i]);
-        if (b < 0 || !bodies_[static_cast<std::size_t>(b)].floating) {
-            continue;
+    forEachBodyParticle(particles, [&](std::size_t, std::size_t b, const Vector& reference, Vector& x, Vector& u) {
+        if (const auto& body = bodies_[b].floating) {
+            x = body->position(body->state(), reference);
+            u = body->velocityAt(body->state(), x);
         }
-        const FloatingBody& body = *bodies_[static_cast<std::size_t>(b)].floating;
-        x[i] = body.position(body.state(), reference[i]);
-        u[i] = body.velocityAt(body.state(), x[i]);
-    }
+    });
 }
 
 RigidBodies::Pose RigidBodies::pose(std::size_t b, scalar time) const
