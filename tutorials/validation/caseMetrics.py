@@ -253,7 +253,8 @@ def floatingBox(folder, settle=1.5):
     t_g, heights = readers.sampler_series(folder, "gauges", "height")
     # The p = 0 level: the gauges read the top particles' tops, l0/2 above their centres.
     level = [sum(h[k] for h in heights) / len(heights) - l0 / 2 for k in range(len(t_g))]
-    level_at = [metrics.interpolate(t_g, level, tk) for tk in t]
+    # The gauges write every few steps: the body's rows before their first take its level.
+    level_at = [metrics.interpolate(t_g, level, min(max(tk, t_g[0]), t_g[-1])) for tk in t]
     draft = [lv - b for lv, b in zip(level_at, bottom)]
     expected = box["density"] / HYDROSTATIC_RHO * box["height"]
     late = [d for tk, d in zip(t, draft) if tk >= settle]
@@ -264,8 +265,10 @@ def floatingBox(folder, settle=1.5):
         a, b = draft[k - 1] - final, draft[k] - final
         if a * b < 0:
             crossings.append(t[k - 1] + (t[k] - t[k - 1]) * (-a) / (b - a))
+    # Only a box that heaves (by more than a tenth of a spacing) has a period.
+    heaves = max(abs(d - final) for d in draft) > 0.1 * l0
     period = (2 * (crossings[min(3, len(crossings) - 1)] - crossings[0]) / min(3, len(crossings) - 1)
-              if len(crossings) >= 2 else math.nan)
+              if heaves and len(crossings) >= 2 else math.nan)
     mass = box["density"] * box["width"] * box["height"]
     stiffness = HYDROSTATIC_RHO * G * box["width"]
     added = HYDROSTATIC_RHO * math.pi * box["width"] ** 2 / 8  # half a circle of the beam's diameter
