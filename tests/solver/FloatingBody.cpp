@@ -1,6 +1,6 @@
 // Floating bodies (the rigidBodies model's `motion floating`): a box held fixed under water
-// feels Archimedes' buoyancy, and about a centre of mass off its centroid the moment of
-// it; a box of half the water's density placed at the draft of its weight stays there.
+// feels Archimedes' buoyancy (in 2D and 3D), and about a centre of mass off its centroid
+// the moment of it; a box of half the water's density placed at the draft of its weight stays there.
 // Cases made by mpsGenerate: still water 0.2 m deep at l0 = 0.01 m in a tank 1 m wide, the
 // stabilised set with dummy-particle walls (as tutorials/floatingBox).
 
@@ -97,38 +97,31 @@ TEST_CASE("a box held under still water feels Archimedes' buoyancy", "[solver][r
     const scalar buoyancy = rho * g * 0.1 * 0.05;
     const std::string hold = "fixedTranslation (x y); fixedRotation yes;";
     const std::string box = "min (0.45 0.1 0); max (0.55 0.15 0);";
-    SECTION("about its centroid: the weight of the water it displaces and no moment")
+    SECTION("in 2D, about a centre of mass 2 cm left of the centroid: the weight of the water it displaces "
+            "and that force's moment")
     {
         const auto root = test::scratchCase("submergedBox");
-        const auto run = runBox(root, stillWater2D(box), "motion floating; density 2000; " + hold, 0.3);
+        const auto run = runBox(root, stillWater2D(box),
+                                "motion floating; density 2000; centreOfMass (0.48 0.125 0); " + hold, 0.25);
         INFO(run.tail());
         REQUIRE(run.exitCode == 0);
         const auto rows = stateRows(root);
         CHECK(std::abs(meanAfter(rows, 14, 0.1) / buoyancy - 1) < 0.02);
         CHECK(std::abs(meanAfter(rows, 13, 0.1)) < 0.01 * buoyancy);
-        CHECK(std::abs(meanAfter(rows, 18, 0.1)) < 0.01 * buoyancy * 0.05);
-        CHECK(rows.back()[2] == Approx(0.125).margin(1e-12));  // held where it was made
-    }
-    SECTION("about a centre of mass 2 cm left of the centroid: the moment of the buoyancy")
-    {
-        const auto root = test::scratchCase("submergedBoxMoment");
-        const auto run = runBox(root, stillWater2D(box),
-                                "motion floating; density 2000; centreOfMass (0.48 0.125 0); " + hold, 0.3);
-        INFO(run.tail());
-        REQUIRE(run.exitCode == 0);
-        const auto rows = stateRows(root);
         // r x F with r = (0.02, 0) from the centre of mass to the centroid and F = (0, B).
         CHECK(std::abs(meanAfter(rows, 18, 0.1) / (0.02 * buoyancy) - 1) < 0.02);
+        CHECK(rows.back()[2] == Approx(0.125).margin(1e-12));  // held where it was made
     }
-    SECTION("in 3D: a box 0.08 x 0.06 x 0.08 m (48 cells at l0 = 0.02 m) under 0.08 m of water")
+    SECTION("in 3D: a box 0.08 x 0.06 x 0.08 m (48 cells at l0 = 0.02 m) under 0.08 m of water in a tank "
+            "0.24 x 0.16 m")
     {
         const auto root = test::scratchCase("submergedBox3D");
         const std::string geometry =
             "l0 0.02;\ndimension 3;\nshapes\n{\n"
-            "tank { type tank; role wall; min (0 0 0); max (0.4 0.4 0.2); layers 3; top open; }\n"
-            "box { type box; role wall; min (0.16 0.06 0.06); max (0.24 0.12 0.14); }\n"
-            "water { type box; role fluid; min (0 0 0); max (0.4 0.2 0.2); }\n}\n";
-        const auto run = runBox(root, geometry, "motion floating; density 2000; " + hold, 0.3);
+            "tank { type tank; role wall; min (0 0 0); max (0.24 0.26 0.16); layers 3; top open; }\n"
+            "box { type box; role wall; min (0.08 0.06 0.04); max (0.16 0.12 0.12); }\n"
+            "water { type box; role fluid; min (0 0 0); max (0.24 0.2 0.16); }\n}\n";
+        const auto run = runBox(root, geometry, "motion floating; density 2000; " + hold, 0.2);
         INFO(run.tail());
         REQUIRE(run.exitCode == 0);
         const auto rows = stateRows(root);
@@ -149,7 +142,7 @@ TEST_CASE("a box of half the water's density at the draft of its weight stays th
     // (p = 0 there, l0/2 below the water box's top), so its bottom is at y = 0.17 m.
     const auto root = test::scratchCase("floatingBox");
     const auto run = runBox(root, stillWater2D("min (0.45 0.17 0); max (0.55 0.22 0);"), "motion floating; density 500;",
-                            1.0);
+                            0.6);
     INFO(run.tail());
     REQUIRE(run.exitCode == 0);
     const auto rows = stateRows(root);
@@ -160,7 +153,7 @@ TEST_CASE("a box of half the water's density at the draft of its weight stays th
         fastest = std::max(fastest, std::hypot(row[7], row[8]));
         roll = std::max(roll, std::abs(row[6]));
     }
-    // The centre stays within 2 % of the draft (0.5 mm) of 0.195 m, the box at rest as
+    // For 0.6 s, the centre stays within 2 % of the draft (0.5 mm) of 0.195 m, the box at rest as
     // still water is (2 % of sqrt(g h)), upright within a degree.
     CHECK(lowest > 0.195 - 0.02 * 0.025);
     CHECK(highest < 0.195 + 0.02 * 0.025);

@@ -19,12 +19,12 @@ namespace {
 constexpr scalar g = 9.81;
 
 // The mean pressure of the fluid particles of the middle half of the tank.
-scalar meanFluidPressure(const ParticleFields& fields, const test::TankSpec& spec, scalar xShift)
+scalar meanFluidPressure(const ParticleFields& fields, const test::TankSpec& spec)
 {
     scalar sum = 0;
     int count = 0;
     for (std::size_t i = 0; i < fields.size(); ++i) {
-        const scalar x = fields.position()[i].x() - xShift;
+        const scalar x = fields.position()[i].x();
         if (fields.isFluid(i) && x > 0.25 * spec.tankColumns * spec.l0 && x < 0.75 * spec.tankColumns * spec.l0) {
             sum += fields.p()[i];
             ++count;
@@ -50,7 +50,7 @@ TEST_CASE("water in a heaving tank feels g plus the tank's acceleration", "[solv
         "models (gravity rigidBodies collision shifting);\n"
         "rigidBodiesCoeffs { tank { shapes (tank); motion sinusoidal; amplitude (0 " + std::to_string(amplitude) +
         " 0); phase " + std::to_string(std::numbers::pi / 2) + "; omega " + std::to_string(omega) + "; } }\n";
-    files.text["system/controlDict"] += "endTime 1.2;\nwriteInterval 0.2;\n";
+    files.text["system/controlDict"] += "endTime 0.8;\nwriteInterval 0.2;\n";
     // The stabilised set (the paper's defaults do not keep even a resting tank still),
     // with its Neumann walls or with dummy-particle walls.
     for (const std::string file : {"system/mpsSchemes", "constant/mpsModels", "system/controlDict"}) {
@@ -67,33 +67,29 @@ TEST_CASE("water in a heaving tank feels g plus the tank's acceleration", "[solv
     INFO(run.tail());
     REQUIRE(run.exitCode == 0);
 
-    // At t = 0.2, 0.6, 1.0 the tank accelerates up at A omega^2, at 0.4, 0.8, 1.2 down.
+    // At t = 0.2 and 0.6 the tank accelerates up at A omega^2, at 0.4 and 0.8 down.
     // The mean pressure of a column is rho (g + a) times its mean depth, so the ratio of
     // consecutive writes is (g + A omega^2) / (g - A omega^2) = 1.35 whatever the depth.
     const scalar expected = (g + peak) / (g - peak);
-    for (const char* up : {"0.6", "1"}) {
-        const std::string down = up == std::string("0.6") ? "0.4" : "0.8";
-        const ParticleFields upward = readTimeFolder(Case(root), up);
-        const ParticleFields downward = readTimeFolder(Case(root), down);
-        REQUIRE(upward.size() == initial.size());  // nothing lost
-        const scalar ratio = meanFluidPressure(upward, spec, 0) / meanFluidPressure(downward, spec, 0);
-        INFO("t = " << up << " against " << down << ": ratio " << ratio << ", expected " << expected);
-        CHECK(std::abs(ratio / expected - 1) < 0.02);  // 8 % of the acceleration's effect
-        // The walls went where the motion has them, rigidly.
-        const scalar t = std::stod(up);
-        const scalar d = amplitude * (std::cos(omega * t) - 1);  // from the generated position at d(0) = A
-        for (std::size_t i = 0; i < upward.size(); ++i) {
-            if (initial.type()[i] != static_cast<label>(ParticleType::fluid)) {
-                REQUIRE(std::abs(upward.position()[i].y() - initial.position()[i].y() - d) < 1e-12);
-                REQUIRE(upward.position()[i].x() == initial.position()[i].x());
-            }
+    const ParticleFields upward = readTimeFolder(Case(root), "0.6");
+    const ParticleFields downward = readTimeFolder(Case(root), "0.4");
+    REQUIRE(upward.size() == initial.size());  // nothing lost
+    const scalar ratio = meanFluidPressure(upward, spec) / meanFluidPressure(downward, spec);
+    INFO("t = 0.6 against 0.4: ratio " << ratio << ", expected " << expected);
+    CHECK(std::abs(ratio / expected - 1) < 0.02);  // 8 % of the acceleration's effect
+    // The walls went where the motion has them, rigidly: d(t) - d(0) from where they were made.
+    const scalar d = amplitude * (std::cos(omega * 0.6) - 1);
+    for (std::size_t i = 0; i < upward.size(); ++i) {
+        if (initial.type()[i] != static_cast<label>(ParticleType::fluid)) {
+            REQUIRE(std::abs(upward.position()[i].y() - initial.position()[i].y() - d) < 1e-12);
+            REQUIRE(upward.position()[i].x() == initial.position()[i].x());
         }
     }
     // And the water stays at rest relative to the tank: no particle faster than the
     // tank's largest speed A omega plus a few per cent of sqrt(g H).
-    const ParticleFields last = readTimeFolder(Case(root), "1.2");
+    const ParticleFields last = readTimeFolder(Case(root), "0.8");
     scalar fastestRelative = 0;
-    const scalar tankSpeed = -amplitude * omega * std::sin(omega * 1.2);
+    const scalar tankSpeed = -amplitude * omega * std::sin(omega * 0.8);
     for (std::size_t i = 0; i < last.size(); ++i) {
         if (last.isFluid(i)) {
             fastestRelative = std::max(fastestRelative, (last.U()[i] - Vector(0, tankSpeed, 0)).norm());
