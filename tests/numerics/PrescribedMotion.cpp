@@ -217,6 +217,8 @@ TEST_CASE("rigidBodies input errors", "[motion][rigidBodies][errors]")
                       Catch::Contains("already moves with body 'a'"));
     CHECK_THROWS_WITH(make("a { shapes (tank); motion sinusoidal; amplitude (0.1 0 0); omega 1; speed 3; }"),
                       Catch::Contains("speed"));
+    CHECK_THROWS_WITH(make("a { shapes (tank); motion float; }"),
+                      Catch::Contains("unknown body motion 'float'; valid names: floating sinusoidal table"));
     // A floating body needs a mass: given, or from a density.
     CHECK_THROWS_WITH(make("a\n{\n    shapes (tank);\n    motion floating;\n}"),
                       Catch::Contains("rigidBodiesCoeffs:4") && Catch::Contains("either its mass (kg) or its density"));

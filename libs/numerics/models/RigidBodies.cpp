@@ -1,5 +1,7 @@
 #include "numerics/models/RigidBodies.hpp"
 
+#include "core/Selector.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -45,7 +47,9 @@ RigidBodies::RigidBodies(const ModelSetup& setup) : lattice_(CaseLattice::read(s
         Dictionary motion = dict;
         motion.remove("shapes");
         Body body{entry.keyword(), nullptr, std::nullopt, {}};
-        if (motion.found("motion") && motion.get<std::string>("motion") == "floating") {
+        // Moved by the water, or by one of the prescribed motions.
+        static const Selector<bool> floats("body motion", {{"floating", true}, {"sinusoidal", false}, {"table", false}});
+        if (floats.select(motion, "motion")) {
             body.floating.emplace(motion, setup.kernel.dimension, setup.kernel.l0);
         } else {
             body.motion = PrescribedMotion::New(motion, setup.simulationCase, setup.kernel.dimension);
