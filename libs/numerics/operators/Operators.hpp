@@ -35,8 +35,7 @@ void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask,
                    std::span<scalar> n);
 
 // How the gradient is formed: `hydrostaticSlope` is the s of hydrostaticMinimumPressure,
-// in the solver rho |f - a_wall| (body force less the walls' acceleration), the steepest
-// pressure gradient of water at rest.
+// in the solver rho |f|, the steepest pressure gradient of water at rest.
 struct GradientForm {
     GradientScheme scheme = GradientScheme::standard;
     bool correctiveMatrix = false;

@@ -3,7 +3,9 @@
 //     The paper's Neumann wall condition, n.grad p = rho n.(f - a_wall): each wall particle
 //     w it applies to takes the pressure of its nearest fluid particle f plus a jump,
 //         p_w - p_f = rho (f - a_wall).(r_w - r_f)
-//     (f: body force per unit mass; a_wall: the wall's acceleration of the last step). In
+//     (f: body force per unit mass; a_wall: the wall particle's own acceleration, zero for
+//     walls at rest, the step's for a prescribed motion and the last step's for a floating
+//     body, models/RigidBodies.hpp). In
 //     the projection form (pressureEquation divergenceSource yes) the pressure stops the
 //     relative velocity across the wall, of normal n (WallNormals.hpp), and is
 //     hydrostatic-like along it,
