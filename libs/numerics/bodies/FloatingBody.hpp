@@ -6,7 +6,8 @@
 //     mass and inertia come from its particles (MassProperties.hpp), the centre unless
 //     `centreOfMass` is given.
 //
-//     The fluid's force is the pressure integrated over the body's surface, taken as the
+//     The fluid's force (models/RigidBodies.cpp computes it, for every body) is the pressure
+//     alone, no viscous stress, integrated over the body's surface, taken as the
 //     lattice cell faces of its particles that have no body particle beyond them: a
 //     closed surface whose face vectors sum to zero, so a uniform pressure gives no force
 //     and a hydrostatic one exactly the weight of the water the cells displace. The
