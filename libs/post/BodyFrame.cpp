@@ -2,6 +2,8 @@
 
 #include "numerics/models/RigidBodies.hpp"
 
+#include <algorithm>
+
 namespace mps::post {
 
 BodyFrame::BodyFrame(const Dictionary& dict, const Case& simulationCase)
@@ -10,10 +12,9 @@ BodyFrame::BodyFrame(const Dictionary& dict, const Case& simulationCase)
         return;
     }
     body_ = dict.get<std::string>("frame");
-    const Dictionary models = simulationCase.readConstant("mpsModels");
-    const Dictionary* bodies = models.findDict("rigidBodiesCoeffs");
-    if (!bodies || !bodies->isDict(*body_)) {
-        throw dict.error("frame", "no body '" + *body_ + "' in constant/mpsModels' rigidBodiesCoeffs");
+    const auto bodies = numerics::RigidBodies::declaredBodies(simulationCase);
+    if (std::find(bodies.begin(), bodies.end(), *body_) == bodies.end()) {
+        throw dict.error("frame", "no body '" + *body_ + "' of the rigidBodies model in constant/mpsModels");
     }
     outsideSolver_ = dict.error("frame", "locations in the frame of body '" + *body_ +
                                              "' are sampled inside mpsSolve only, where the body's motion is known");
@@ -24,12 +25,7 @@ std::vector<Vector> BodyFrame::place(const std::vector<Vector>& reference, const
     if (!body_) {
         return reference;
     }
-    const numerics::RigidBodies* model = nullptr;
-    if (state.solver && state.solver->models) {
-        for (const auto& m : state.solver->models->models()) {
-            model = model ? model : dynamic_cast<const numerics::RigidBodies*>(m.get());
-        }
-    }
+    const numerics::RigidBodies* model = numerics::RigidBodies::of(state.solver ? state.solver->models : nullptr);
     if (!model) {
         throw *outsideSolver_;
     }

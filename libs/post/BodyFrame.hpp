@@ -22,7 +22,7 @@ namespace mps::post {
 
 class BodyFrame {
 public:
-    // Reads `frame`; the body must be one of constant/mpsModels' rigidBodiesCoeffs.
+    // Reads `frame`; the body must be one of the rigidBodies model's in constant/mpsModels.
     BodyFrame(const Dictionary& dict, const Case& simulationCase);
 
     bool moves() const { return body_.has_value(); }

@@ -2,7 +2,6 @@
 
 #include "numerics/models/RigidBodies.hpp"
 
-#include <algorithm>
 #include <filesystem>
 #include <numbers>
 
@@ -11,24 +10,22 @@ namespace mps::numerics {
 RigidBodyStateOutput::RigidBodyStateOutput(const FunctionObjectSetup& setup) : FunctionObject(setup)
 {
     setup.dict.checkKeywords(commonKeywords());
-    const Dictionary models = setup.simulationCase.readConstant("mpsModels");
-    const auto listed = models.get<std::vector<std::string>>("models");
-    if (std::find(listed.begin(), listed.end(), "rigidBodies") == listed.end()) {
+    const auto bodies = RigidBodies::declaredBodies(setup.simulationCase);
+    if (bodies.empty()) {
         throw setup.dict.error("type", "rigidBodyState writes the bodies of the rigidBodies model, which "
                                        "constant/mpsModels does not list");
     }
     const auto folder = setup.outputFolder();
     std::filesystem::create_directories(folder);
-    for (const auto& entry : models.subDict("rigidBodiesCoeffs").entries()) {
-        bodies_.push_back(entry.keyword());
-        const auto file = folder / (entry.keyword() + ".dat");
+    for (const auto& body : bodies) {
+        const auto file = folder / (body + ".dat");
         files_.push_back(std::make_unique<std::ofstream>(file));
         std::ofstream& out = *files_.back();
         if (!out) {
             throw Error("cannot write " + file.string());
         }
         out.precision(setup.writePrecision);
-        out << "# Rigid body " << entry.keyword() << ": rotation in degrees (axis times angle), force and moment "
+        out << "# Rigid body " << body << ": rotation in degrees (axis times angle), force and moment "
             << "of the fluid's pressure about the centre\n"
             << "# Time centre_x centre_y centre_z rotation_x rotation_y rotation_z U_x U_y U_z omega_x omega_y "
                "omega_z force_x force_y force_z moment_x moment_y moment_z\n";
@@ -37,17 +34,11 @@ RigidBodyStateOutput::RigidBodyStateOutput(const FunctionObjectSetup& setup) : F
 
 void RigidBodyStateOutput::sample(const ParticleState& state)
 {
-    if (!state.solver || !state.solver->models) {
+    const RigidBodies* model = RigidBodies::of(state.solver ? state.solver->models : nullptr);
+    if (!model) {
         return;  // over written time folders the bodies' forces are not known
     }
-    const RigidBodies* model = nullptr;
-    for (const auto& m : state.solver->models->models()) {
-        model = model ? model : dynamic_cast<const RigidBodies*>(m.get());
-    }
-    if (!model) {
-        return;
-    }
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    for (std::size_t b = 0; b < files_.size(); ++b) {
         const RigidBodies::Pose pose = model->pose(b, state.time);
         const auto& body = model->bodies()[b];
         std::ofstream& out = *files_[b];

@@ -37,8 +37,7 @@ public:
     void sample(const ParticleState& state) override;
 
 private:
-    std::vector<std::string> bodies_;
-    std::vector<std::unique_ptr<std::ofstream>> files_;
+    std::vector<std::unique_ptr<std::ofstream>> files_;  // by the model's body index
 };
 
 } // namespace mps::numerics

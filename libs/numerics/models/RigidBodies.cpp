@@ -101,12 +101,11 @@ void RigidBodies::setReferencePositions(ParticleFields& particles, scalar startT
     const auto& types = particles.type();
     const auto& shapes = particles.get<label>(shapeField);
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        const label s = shapes[i];
-        if (types[i] == fluid && bodyOf(static_cast<label>(ParticleType::wall), s) >= 0) {
-            throw Error("shape '" + lattice_.shapes[static_cast<std::size_t>(s)] + "' of body '" +
-                        bodies_[static_cast<std::size_t>(bodyOf(static_cast<label>(ParticleType::wall), s))].name +
-                        "' holds fluid particles (particle " + std::to_string(i) +
-                        "); only wall shapes (role wall) move as bodies");
+        const int b = bodyOf(static_cast<label>(ParticleType::wall), shapes[i]);  // as if it were wall
+        if (types[i] == fluid && b >= 0) {
+            throw Error("shape '" + lattice_.shapes[static_cast<std::size_t>(shapes[i])] + "' of body '" +
+                        bodies_[static_cast<std::size_t>(b)].name + "' holds fluid particles (particle " +
+                        std::to_string(i) + "); only wall shapes (role wall) move as bodies");
         }
     }
     if (!particles.has(referenceField)) {
@@ -280,6 +279,32 @@ int RigidBodies::find(const std::string& bodyName) const
         }
     }
     return -1;
+}
+
+const RigidBodies* RigidBodies::of(const ModelTable* models)
+{
+    if (models) {
+        for (const auto& model : models->models()) {
+            if (const auto* bodies = dynamic_cast<const RigidBodies*>(model.get())) {
+                return bodies;
+            }
+        }
+    }
+    return nullptr;
+}
+
+std::vector<std::string> RigidBodies::declaredBodies(const Case& simulationCase)
+{
+    const Dictionary models = simulationCase.readConstant("mpsModels");
+    const auto listed = models.get<std::vector<std::string>>("models");
+    std::vector<std::string> names;
+    const Dictionary* coeffs = models.findDict("rigidBodiesCoeffs");
+    if (coeffs && std::find(listed.begin(), listed.end(), "rigidBodies") != listed.end()) {
+        for (const auto& entry : coeffs->entries()) {
+            names.push_back(entry.keyword());
+        }
+    }
+    return names;
 }
 
 void RigidBodies::writeState(Dictionary& dict) const

@@ -84,6 +84,12 @@ public:
     Vector place(std::size_t b, const Vector& reference, scalar time) const;
     int find(const std::string& bodyName) const;
 
+    // The run's rigidBodies model, or null (no such model, or no run: over time folders).
+    static const RigidBodies* of(const ModelTable* models);
+    // The bodies constant/mpsModels declares, in order (the model's body indices); empty
+    // unless its models list rigidBodies. For those that set up before the model exists.
+    static std::vector<std::string> declaredBodies(const Case& simulationCase);
+
 private:
     // Registers position0 where the start's time folder has none, and sets up the
     // floating bodies from their reference particles.

@@ -20,9 +20,10 @@
 //     the step's predicted positions). Restart state written with each time folder: the
 //     field `nPrevious` (n^n, for the ECS of the next step), and in uniform/time the step
 //     index, deltaT and the particles removed so far (and of them the outflow); moving
-//     walls (models/RigidBodies.hpp) add their reference positions `position0`. The time step follows from the state alone (CFL on the current
-//     velocities, shortened to meet write and end times), so a run split in two gives the
-//     result of one run.
+//     walls (models/RigidBodies.hpp) add their reference positions `position0`, and the
+//     models their state (writeState). The time step follows from the state alone (CFL
+//     on the current velocities, shortened to meet write and end times), so a run split
+//     in two gives the result of one run.
 //
 // Usage
 //     const mps::numerics::FunctionObjectTypes types("function object type",
