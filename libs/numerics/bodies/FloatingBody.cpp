@@ -85,8 +85,7 @@ void FloatingBody::advance(const Vector& fluidForce, const Vector& fluidMoment, 
     // m / (m + m_s).
     const scalar m = mass();
     const scalar ms = addedMassCoefficient_ * rho * volume_;
-    const Eigen::Matrix3d R = state_.orientation.toRotationMatrix();
-    const Eigen::Matrix3d inertia = R * dynamics_->massProperties().inertia * R.transpose();
+    const Eigen::Matrix3d inertia = dynamics_->worldInertia(state_.orientation);
     const Vector force = (m * (fluidForce + m * bodyForce) + ms * m * state_.acceleration) / (m + ms);
     const Vector moment = (m * fluidMoment + ms * inertia * state_.angularAcceleration) / (m + ms);
     dynamics_->advance(state_, force, moment, dt);

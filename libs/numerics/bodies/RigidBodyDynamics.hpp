@@ -70,9 +70,10 @@ public:
 
     scalar kineticEnergy(const RigidBodyState& state) const;
     const MassProperties& massProperties() const { return body_; }
+    // The inertia about the centre in world axes at this orientation, R I R^T.
+    Eigen::Matrix3d worldInertia(const Eigen::Quaterniond& orientation) const;
 
 private:
-    Eigen::Matrix3d worldInertia(const Eigen::Quaterniond& orientation) const;
     Vector angularVelocity(const Eigen::Quaterniond& orientation, const Vector& angularMomentum) const;
     void advanceRotation(RigidBodyState& state, const Vector& moment, scalar dt) const;
 
