@@ -4,12 +4,14 @@
 //     Every set has `position` (vector), `U` (vector), `p` (scalar) and `type` (label);
 //     models register further fields by name and kind, and I/O and VTK conversion loop
 //     over the registry without knowing the physics. The dimension is not part of the
-//     storage: vectors have three components, z = 0 in 2D.
+//     storage: vectors have three components, z = 0 in 2D. A reference to a field stays
+//     valid while other fields are added (not when one is erased or the set is replaced).
 
 #include "core/Error.hpp"
 #include "core/Types.hpp"
 
 #include <cstddef>
+#include <deque>
 #include <string>
 #include <type_traits>
 #include <variant>
@@ -91,7 +93,7 @@ private:
 
     std::size_t size_ = 0;
     std::vector<std::string> names_;
-    std::vector<FieldData> fields_;
+    std::deque<FieldData> fields_;  // a deque: adding a field leaves references to the others valid
 };
 
 // ---------------------------------------------------------------------------------------

@@ -67,6 +67,22 @@ TEST_CASE("fields are registered by name and kind", "[ParticleFields]")
     CHECK_THROWS_WITH(fields.data("surface"), "particle field 'surface' is not registered");
 }
 
+TEST_CASE("a reference to a field stays valid while more fields are added", "[ParticleFields]")
+{
+    // Models hold a field while they register their own (rigidBodies reads `type` and
+    // `shape` while it adds `position0`); the storage must not move the fields it has.
+    ParticleFields fields = numbered(4);
+    const std::vector<label>& types = fields.type();
+    const std::vector<scalar>& age = fields.get<scalar>("age");
+    for (int k = 0; k < 64; ++k) {
+        fields.add<scalar>("extra" + std::to_string(k), k);
+    }
+    CHECK(&types == &fields.type());
+    CHECK(&age == &fields.get<scalar>("age"));
+    CHECK(types == LabelField{0, 1, 2, 0});
+    CHECK(age[3] == 1.5);
+}
+
 TEST_CASE("resize keeps values and zero-fills new particles", "[ParticleFields]")
 {
     ParticleFields fields = numbered(3);
