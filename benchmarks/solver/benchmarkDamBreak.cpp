@@ -2,17 +2,17 @@
 //     benchmarkDamBreak: runs the paper's dam break (Lobovsky et al. 2014 geometry: a
 //     0.6 x 0.3 m water column in a 1.61 x 0.6 m tank, l0 = 0.005 m, 120 x 60 = 7200 fluid
 //     particles, one wall and two dummy layers) for a fixed physical time, built in code in
-//     a temporary case, once per setting: the paper's schemes and models (gravity shifting
-//     collision) with the tutorials' pressure tolerance 1e-8, then the settings the study
-//     weighs. For each it prints the stage table,
+//     a temporary case, once per setting: the default method with the models gravity,
+//     shifting and collision and the tutorials' pressure tolerance 1e-8, then the settings
+//     the study weighs and the paper's set. For each it prints the stage table,
 //     and at the end one line per setting: steps, processor and wall time, microseconds per
-//     fluid particle-step and the ratio of its processor time to the paper's, all from the
+//     fluid particle-step and the ratio of its processor time to the default's, all from the
 //     same run of the program, so that the ratios hold on a shared machine.
 //
 // Usage
 //     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]
-//     settings: paper numberDensitySurface stabilised laplacian2.1 tolerance1e-6 dummyWalls
-//               dummyWallsPCG dummyWallsCHOLMOD (default all)
+//     settings: default defaultBiCGSTAB defaultCHOLMOD tolerance1e-6 coveredCircleSurface
+//               neumannLayersWalls paper (default all)
 
 #include "TankCase.hpp"
 
@@ -37,22 +37,20 @@ struct Setting {
     const char* solver = "solver BiCGSTAB; preconditioner diagonal;";
 };
 
-constexpr const char* dummyWalls = "wallBoundary dummyParticles;\n";
+constexpr const char* conjugateGradients = "solver PCG; preconditioner diagonal;";
 
 const Setting settings[] = {
-    {"paper", "the paper's schemes (the solver's defaults)", "", "", "", "1e-8"},
-    {"numberDensitySurface", "freeSurface numberDensity", "freeSurface numberDensity;\n", "", "", "1e-8"},
-    {"stabilised", "etc/caseDicts/stabilised",
-     "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n",
-     "#includeEtc \"caseDicts/stabilised/mpsModels\"\n",
-     "#includeEtc \"caseDicts/stabilised/controlDict\"\n", "1e-8"},
-    {"laplacian2.1", "a 2.1 l0 Laplacian instead of 4 l0", "supportRadii { laplacian 2.1; }\n", "", "", "1e-8"},
-    {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "", "1e-6"},
-    {"dummyWalls", "wallBoundary dummyParticles (the damBreak tutorial's), BiCGSTAB", dummyWalls, "", "", "1e-8"},
-    {"dummyWallsPCG", "dummyParticles walls, conjugate gradients (diagonal)", dummyWalls, "", "",
-     "1e-8", "solver PCG; preconditioner diagonal;"},
-    {"dummyWallsCHOLMOD", "dummyParticles walls, direct Cholesky (CHOLMOD)", dummyWalls, "", "", "1e-8",
-     "solver CHOLMOD;"},
+    {"default", "the default method (the solver's defaults), conjugate gradients", "", "", "", "1e-8",
+     conjugateGradients},
+    {"defaultBiCGSTAB", "the default method, BiCGSTAB", "", "", "", "1e-8"},
+    {"defaultCHOLMOD", "the default method, direct Cholesky (CHOLMOD)", "", "", "", "1e-8", "solver CHOLMOD;"},
+    {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "", "1e-6", conjugateGradients},
+    {"coveredCircleSurface", "freeSurface coveredCircle instead of numberDensity", "freeSurface coveredCircle;\n",
+     "", "", "1e-8", conjugateGradients},
+    {"neumannLayersWalls", "wallBoundary neumannLayers instead of dummyParticles, BiCGSTAB",
+     "wallBoundary neumannLayers;\n", "", "", "1e-8"},
+    {"paper", "etc/caseDicts/paper, BiCGSTAB", "#includeEtc \"caseDicts/paper/mpsSchemes\"\n",
+     "#includeEtc \"caseDicts/paper/mpsModels\"\n", "#includeEtc \"caseDicts/paper/controlDict\"\n", "1e-8"},
 };
 
 struct Measured {

@@ -116,7 +116,7 @@ ControlDict ControlDict::fromDictionary(const Dictionary& dict)
     control.adjustTimeStep = dict.getOrDefault<bool>("adjustTimeStep", false);
     control.maxCo = dict.getOrDefault<scalar>("maxCo", control.maxCo);
     control.maxDeltaT = dict.getOrDefault<scalar>("maxDeltaT", control.maxDeltaT);
-    control.courantSpeed = courantSpeeds().select(dict, "courantSpeed", "particle");
+    control.courantSpeed = courantSpeeds().select(dict, "courantSpeed", "approach");
     if (control.adjustTimeStep) {
         requirePositive(dict, "maxCo", control.maxCo);
         requirePositive(dict, "maxDeltaT", control.maxDeltaT);

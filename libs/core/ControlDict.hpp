@@ -17,7 +17,7 @@
 //     timePrecision   6;
 //     adjustTimeStep  yes;
 //     maxCo           0.2;
-//     courantSpeed    particle;       // particle | approach: the speed in Co = speed dt / l0
+//     courantSpeed    approach;       // particle | approach: the speed in Co = speed dt / l0
 //     maxDeltaT       0.001;
 //     functions       { }
 
@@ -33,7 +33,8 @@ struct ControlDict {
     enum class StartFrom { firstTime, startTime, latestTime };
     enum class WriteControl { timeStep, runTime, adjustableRunTime };
     // particle: the fastest fluid particle's speed; approach: also the fastest approach of
-    // two neighbours (ApproachSpeed.hpp), up to twice that where fronts meet head-on.
+    // two neighbours (ApproachSpeed.hpp), up to twice that where fronts meet head-on (the
+    // default: two fronts meeting head-on must not squeeze a pair through in one step).
     enum class CourantSpeed { particle, approach };
     static const Selector<StartFrom>& startFroms();
     static const Selector<WriteControl>& writeControls();
@@ -52,7 +53,7 @@ struct ControlDict {
     int timePrecision = 6;
     bool adjustTimeStep = false;
     scalar maxCo = 1;
-    CourantSpeed courantSpeed = CourantSpeed::particle;
+    CourantSpeed courantSpeed = CourantSpeed::approach;
     scalar maxDeltaT = 1e300;
     Dictionary functions;
 

@@ -68,7 +68,7 @@ TEST_CASE("controlDict defaults are OpenFOAM's", "[ControlDict]")
     CHECK(control.timePrecision == 6);
     CHECK_FALSE(control.adjustTimeStep);
     CHECK(control.maxCo == 1);
-    CHECK(control.courantSpeed == ControlDict::CourantSpeed::particle);
+    CHECK(control.courantSpeed == ControlDict::CourantSpeed::approach);
     CHECK(control.maxDeltaT == 1e300);
     CHECK(control.functions.empty());
     CHECK(control.timeName(0.1 + 0.2) == "0.3");

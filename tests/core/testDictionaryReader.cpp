@@ -222,34 +222,34 @@ TEST_CASE("Entries, keywords and sub-dictionaries are found by name", "[dictiona
 
 TEST_CASE("#includeEtc reads the suite's etc folder; later entries override it", "[dictionary]")
 {
-    // The stabilised schemes as a case includes them, with one coefficient changed after.
-    const auto dict = Dictionary::parse("#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n"
-                                        "pressureEquation { relaxation 0.05; }\n",
+    // The paper's schemes as a case includes them, with one coefficient changed after.
+    const auto dict = Dictionary::parse("#includeEtc \"caseDicts/paper/mpsSchemes\"\n"
+                                        "pressureEquation { relaxation 0.2; }\n",
                                         "system/mpsSchemes");
-    CHECK(dict.get<std::string>("wallBoundary") == "neumannLayers");
-    CHECK(dict.get<bool>("gradientCorrection"));
-    CHECK(dict.subDict("pressureEquation").get<scalar>("relaxation") == 0.05);
-    CHECK(dict.subDict("pressureEquation").get<bool>("divergenceSource"));
+    CHECK(dict.get<std::string>("wallBoundary") == "neumann");
+    CHECK_FALSE(dict.get<bool>("gradientCorrection"));
+    CHECK(dict.subDict("pressureEquation").get<scalar>("relaxation") == 0.2);
+    CHECK_FALSE(dict.subDict("pressureEquation").get<bool>("divergenceSource"));
 }
 
 TEST_CASE("#includeEtc prefers $MPS_PROJECT_DIR/etc to the built-in etc folder", "[dictionary]")
 {
     const auto project = std::filesystem::temp_directory_path() /
                          ("mps-test-includeEtc-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(project / "etc" / "caseDicts" / "stabilised");
+    std::filesystem::create_directories(project / "etc" / "caseDicts" / "paper");
     {
-        std::ofstream(project / "etc" / "caseDicts" / "stabilised" / "mpsSchemes") << "gradientCorrection no;\n";
+        std::ofstream(project / "etc" / "caseDicts" / "paper" / "mpsSchemes") << "gradientCorrection yes;\n";
     }
     const char* previous = std::getenv("MPS_PROJECT_DIR");
     const std::string saved = previous ? previous : "";
     ::setenv("MPS_PROJECT_DIR", project.c_str(), 1);
-    const auto dict = Dictionary::parse("#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n", "system/mpsSchemes");
+    const auto dict = Dictionary::parse("#includeEtc \"caseDicts/paper/mpsSchemes\"\n", "system/mpsSchemes");
     if (previous) {
         ::setenv("MPS_PROJECT_DIR", saved.c_str(), 1);
     } else {
         ::unsetenv("MPS_PROJECT_DIR");
     }
     std::filesystem::remove_all(project);
-    CHECK_FALSE(dict.get<bool>("gradientCorrection"));
+    CHECK(dict.get<bool>("gradientCorrection"));  // the built-in paper set says no
     CHECK_FALSE(dict.found("wallBoundary"));
 }

@@ -78,6 +78,7 @@ TEST_CASE("the covered circle is uncovered by a neighbour farther than the cover
     const scalar l0 = 1;
     const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
     FreeSurfaceSettings settings;  // circle radius 1 l0, cover 0.75 l0
+    settings.scheme = FreeSurfaceScheme::coveredCircle;
     // Particle 0 surrounded by a ring of 12 neighbours at distance 1: every circle point lies
     // within 2 sin(15 deg) = 0.52 of one of them, so it is covered.
     std::vector<Vector> x{Vector::Zero()};

@@ -135,6 +135,36 @@ TEST_CASE("shifting leaves velocities alone, adds dr/dt, or takes away the appro
     CHECK(wall.position()[1].x() == 0.9);
 }
 
+TEST_CASE("approach shifting stops a particle's approach across a wall once and lets it slide along",
+          "[models][shifting]")
+{
+    // A bed at y = 0 (wall particles, two dummy rows below, l0 = 1) and a fluid particle at
+    // (0.5, 0.85), 0.986 from the two wall particles below it, sliding at 1 and sinking at 0.5.
+    ParticleFields p(1);
+    p.position() = {Vector(0.5, 0.85, 0)};
+    p.U() = {Vector(1, -0.5, 0)};
+    p.type() = {0};
+    for (int layer = 0; layer < 3; ++layer) {
+        for (int column = -5; column <= 5; ++column) {
+            const auto i = p.size();
+            p.resize(i + 1);
+            p.position()[i] = Vector(column, -layer, 0);
+            p.type()[i] = layer == 0 ? 1 : 2;
+        }
+    }
+    const Dictionary coeffs = Dictionary::parse("r0 0.99; velocity approach;", "shiftingCoeffs");
+    const Case dummyCase(std::filesystem::temp_directory_path());
+    Shifting shifting(ModelSetup{dummyCase, coeffs, kernel});
+    const NeighbourList list = test::bruteForceNeighbours(p.position(), 4.0);
+    StepContext context{kernel, p, list, 0, 0.001, 0};
+    shifting.shift(context);
+    // The sinking stops (the bed's normal is y), the sliding stays: along the two lines of
+    // centres the particle would have lost half its speed along the bed.
+    CHECK(p.U()[0].y() == Approx(0).margin(1e-12));
+    CHECK(p.U()[0].x() == Approx(1));
+    CHECK(p.U()[1].isZero());
+}
+
 TEST_CASE("an unknown shifting velocity treatment lists the valid ones", "[models][shifting]")
 {
     const Case dummyCase(std::filesystem::temp_directory_path());

@@ -49,8 +49,8 @@ Case writeStillTank(const std::filesystem::path& root)
         {"system/mpsSchemes", "neighbourSearch cellLinked;"},
         {"system/mpsSolution", "pressure { solver BiCGSTAB; preconditioner diagonal; tolerance 1e-9; maxIter 2000; maxFailures 10; }"},
         {"system/controlDict",
-         "startFrom latestTime; startTime 0; stopAt endTime; endTime 0.02; deltaT 0.001;\n"
-         "writeControl adjustableRunTime; writeInterval 0.01; writeFormat binary; writePrecision 6;\n"
+         "startFrom latestTime; startTime 0; stopAt endTime; endTime 0.1; deltaT 0.001;\n"
+         "writeControl adjustableRunTime; writeInterval 0.05; writeFormat binary; writePrecision 6;\n"
          "timeFormat general; timePrecision 6; adjustTimeStep yes; maxCo 0.2; maxDeltaT 0.001;\n"
          "functions {\n" + samplers("") + "}\n"},
     };
@@ -96,25 +96,25 @@ TEST_CASE("Inside mpsSolve the samplers write every step, and equal mpsProbes at
     REQUIRE(test::runTool("mpsProbes", "-case " + root.string() + " -dict system/postDict -noZero", log) == 0);
 
     const std::vector<std::pair<std::string, std::string>> pairs{
-        {"probes/0/p", "probesPost/0.01/p"}, {"probes/0/U", "probesPost/0.01/U"},
-        {"wall/0/p", "wallPost/0.01/p"}, {"gauges/0/height", "gaugesPost/0.01/height"},
-        {"front/0/surgeFront", "frontPost/0.01/surgeFront"}};
+        {"probes/0/p", "probesPost/0.05/p"}, {"probes/0/U", "probesPost/0.05/U"},
+        {"wall/0/p", "wallPost/0.05/p"}, {"gauges/0/height", "gaugesPost/0.05/height"},
+        {"front/0/surgeFront", "frontPost/0.05/surgeFront"}};
     for (const auto& [inRun, afterwards] : pairs) {
         INFO(inRun << " and " << afterwards);
         const auto during = rowsByTime(simulationCase.postProcessing() / inRun);
         const auto after = rowsByTime(simulationCase.postProcessing() / afterwards);
-        CHECK(during.size() >= 20);  // every step, at most 1 ms apart, to t = 0.02
-        REQUIRE(after.size() == 2);  // the written times 0.01 and 0.02
+        CHECK(during.size() >= 100);  // every step, at most 1 ms apart, to t = 0.1
+        REQUIRE(after.size() == 2);  // the written times 0.05 and 0.1
         for (const auto& [time, row] : after) {
             REQUIRE(during.count(time) == 1);
             CHECK(during.at(time) == row);
         }
     }
     // Still water: the gauge reads the depth, the wall sensor about rho g (H - y).
-    const auto gauge = rowsByTime(simulationCase.postProcessing() / "gaugesPost/0.01/height");
-    CHECK(std::stod(gauge.at("0.02").substr(14)) == Approx(0.08).margin(l0 / 2));
-    // 0.02 s after the start from rest the pressure is still settling: 5% of rho g H.
-    const auto wall = rowsByTime(simulationCase.postProcessing() / "wallPost/0.01/p");
+    const auto gauge = rowsByTime(simulationCase.postProcessing() / "gaugesPost/0.05/height");
+    CHECK(std::stod(gauge.at("0.1").substr(14)) == Approx(0.08).margin(l0 / 2));
+    // The start from rest has settled by 0.1 s: within 5 % of rho g H.
+    const auto wall = rowsByTime(simulationCase.postProcessing() / "wallPost/0.05/p");
     const scalar rhoGH = 1000 * 9.81 * 0.08;
-    CHECK(std::stod(wall.at("0.02").substr(14)) == Approx(1000 * 9.81 * (0.08 - 0.015)).margin(0.05 * rhoGH));
+    CHECK(std::stod(wall.at("0.1").substr(14)) == Approx(1000 * 9.81 * (0.08 - 0.015)).margin(0.05 * rhoGH));
 }

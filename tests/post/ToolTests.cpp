@@ -157,11 +157,12 @@ TEST_CASE("mpsFreeSurface marks the surface, writes its outline and the surge fr
     REQUIRE(test::runTool("mpsFreeSurface", "-case " + root.string(), log) == 0);
     CHECK(endLines(log) == 1);
 
-    // The field is in the time folder, next to the others and uniform/time.
+    // The field of the default test (number density) is in the time folder, next to the
+    // others and uniform/time.
     const auto particles = readTimeFolder(simulationCase, "0");
-    REQUIRE(particles.has("freeSurface_coveredCircle"));
+    REQUIRE(particles.has("freeSurface_numberDensity"));
     CHECK(readUniformTime(simulationCase, "0").get<scalar>("value") == 0);
-    const auto& flags = particles.get<label>("freeSurface_coveredCircle");
+    const auto& flags = particles.get<label>("freeSurface_numberDensity");
     std::size_t surface = 0;
     for (std::size_t i = 0; i < particles.size(); ++i) {
         const Vector& x = particles.position()[i];
@@ -232,7 +233,7 @@ TEST_CASE("mpsFreeSurface in 3D marks the outer layer of a cube and writes its s
     test::writeState(simulationCase, 0, cube);
 
     std::string log;
-    REQUIRE(test::runTool("mpsFreeSurface", "-case " + root.string(), log) == 0);
+    REQUIRE(test::runTool("mpsFreeSurface", "-case " + root.string() + " -method coveredCircle", log) == 0);
     CHECK_THAT(log, !Catch::Contains("outline chains"));  // a 3D surface is not a chain
 
     // The covered sphere flags the top layer and the four free sides, and nothing deeper

@@ -65,6 +65,7 @@ TEST_CASE("CHOLMOD and PCG are refused for the non-symmetric Neumann wall matrix
     for (const std::string solver : {"CHOLMOD", "PCG"}) {
         expectFailure("symmetric" + solver, [&](test::CaseFiles& f) {
             f.text["system/mpsSolution"] = "pressure { solver " + solver + "; }\n";
+            f.text["system/mpsSchemes"] += "wallBoundary neumann;\n";
         }, "keyword 'solver' in dictionary 'mpsSolution.pressure': pressure solver " + solver +
                (solver == "PCG" ? " (diagonal)" : "") + " needs a symmetric matrix");
     }
@@ -92,7 +93,7 @@ TEST_CASE("a domain that leaves out fluid of the start is refused", "[solver][ba
 TEST_CASE("the pressure equation needs a source", "[solver][bad]")
 {
     expectFailure("noSource", [](test::CaseFiles& f) {
-        f.text["system/mpsSchemes"] += "pressureEquation { relaxation 0; }\n";
+        f.text["system/mpsSchemes"] += "pressureEquation { relaxation 0; divergenceSource no; }\n";
     }, "relaxation must lie in (0, 1] (0, no density source, needs divergenceSource yes)");
     expectFailure("compressibility", [](test::CaseFiles& f) {
         f.text["system/mpsSchemes"] += "pressureEquation { compressibility -1e-9; }\n";

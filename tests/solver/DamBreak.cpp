@@ -1,8 +1,8 @@
 // A coarse dam break (Lobovsky's geometry at l0 = 0.02 m: a 0.6 x 0.3 m column in a 1.6 m
 // tank) runs to t = 1 s without a non-finite value or a lost particle, and its surge reaches
-// the right wall at t sqrt(g/H) between 2.2 and 2.7. Standard walls (wall layer plus two
-// dummy layers): at this resolution the paper's single Neumann wall layer lets the surge
-// push a particle through the right wall at the impact (t = 0.49 s).
+// the right wall at t sqrt(g/H) between 2.2 and 2.7 (measured 21 December 2026 with the
+// default method: 2.63). With the paper's single Neumann wall layer the surge pushes a
+// particle through the right wall at the impact (t = 0.49 s) at this resolution.
 
 #include "TankCase.hpp"
 
@@ -20,7 +20,7 @@ TEST_CASE("a coarse dam break runs to 1 s and its surge arrives on time", "[solv
     files.text["system/controlDict"] += "endTime 1;\nwriteInterval 0.01;\n";
     // Room above the open tank for the run-up along the right wall: only a particle escaping
     // through a wall may leave this box.
-    files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\nwallBoundary dummyParticles;\n";
+    files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\n";
     files.write(root, test::makeTank(spec));
     const auto run = test::runTool("mpsSolve", root);
     INFO(run.tail());

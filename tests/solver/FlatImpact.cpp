@@ -1,4 +1,4 @@
-// A block of water moving flat into a wall, with the stabilised set: one projection step
+// A block of water moving flat into a wall, with Neumann wall layers: one projection step
 // is the pressure-impulse problem of incompressible impact (Cooker & Peregrine 1995, J.
 // Fluid Mech. 297), so the velocities it leaves are checked against that problem's series
 // solution, and so is the way the fastest of them, where the free surface meets the wall,
@@ -57,7 +57,8 @@ struct ImpactResult {
 
 // One step of a block 0.1 m high and three times as long, `rows` particles high, moving
 // at `speed` into the left wall of the tank it sits in.
-ImpactResult impact(int rows)
+// `walls`: the wallBoundary of the run.
+ImpactResult impact(int rows, const std::string& walls)
 {
     test::TankSpec spec;
     spec.l0 = 0.1 / rows;
@@ -86,9 +87,9 @@ ImpactResult impact(int rows)
     // second confines the pressure to the distance sound travels in the step, 1.5 cm at
     // 20 rows). At the solver's own steps both are small beside an impact. (ECS, which
     // needs the last step's n, is zero in a first step.)
-    files.text["system/mpsSchemes"] += "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\n"
-                                       "pressureEquation { relaxation 0; compressibility 0; }\n";
-    const auto root = test::scratchCase("flatImpact" + std::to_string(rows));
+    files.text["system/mpsSchemes"] += "pressureEquation { relaxation 0; compressibility 0; }\n"
+                                       "wallBoundary " + walls + ";\n";
+    const auto root = test::scratchCase("flatImpact-" + walls + std::to_string(rows));
     files.write(root, fields);
     const auto run = test::runTool("mpsSolve", root);
     INFO(run.tail());
@@ -131,9 +132,9 @@ TEST_CASE("a block stopped flat by a wall leaves the velocities of pressure-impu
     // order. With the paper's 4 l0 Laplacian it is 0.12, 0.11, 0.087: the Laplacian misses
     // whole rows beyond the free surface, the pressure under it comes out up to 65 % too
     // high and the surface particles rise up to 1.6 times too fast.
-    const ImpactResult coarse = impact(10);
-    const ImpactResult medium = impact(20);
-    const ImpactResult fine = impact(40);
+    const ImpactResult coarse = impact(10, "neumannLayers");
+    const ImpactResult medium = impact(20, "neumannLayers");
+    const ImpactResult fine = impact(40, "neumannLayers");
     CHECK(coarse.rmsError < 0.04);
     CHECK(medium.rmsError < 0.8 * coarse.rmsError);
     CHECK(fine.rmsError < 0.8 * medium.rmsError);
@@ -153,4 +154,21 @@ TEST_CASE("a block stopped flat by a wall leaves the velocities of pressure-impu
     const scalar perHalving = 2 / std::numbers::pi * std::log(2.0);
     CHECK(medium.cornerRise - coarse.cornerRise == Approx(perHalving).epsilon(0.15));
     CHECK(fine.cornerRise - medium.cornerRise == Approx(perHalving).epsilon(0.15));
+}
+
+// Issue 16: the default method's walls (wall particles in the pressure equation, dummy layers
+// in the number density) do not give this impulse. Measured 21 December 2026: RMS error 0.106,
+// 0.149, 0.176 of the speed at 10, 20, 40 rows (growing, where the Neumann layers converge at
+// first order), the corner rising 2.16, 2.88, 3.59 against the theory's 2.03, 2.49, 2.94. The
+// wall particles' Laplacian lacks the dummies' side of its neighbourhood, so the wall row does
+// not carry the impact's Neumann condition dp/dn = -rho du/dt.n.
+TEST_CASE("a block stopped flat by dummy-particle walls leaves the velocities of pressure-impulse theory "
+          "(open target)",
+          "[solver][impact][!mayfail]")
+{
+    const ImpactResult coarse = impact(10, "dummyParticles");
+    const ImpactResult medium = impact(20, "dummyParticles");
+    INFO("RMS error " << coarse.rmsError << ", " << medium.rmsError);
+    CHECK(coarse.rmsError < 0.04);
+    CHECK(medium.rmsError < 0.8 * coarse.rmsError);
 }

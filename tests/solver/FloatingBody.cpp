@@ -2,7 +2,7 @@
 // feels Archimedes' buoyancy (in 2D and 3D), and about a centre of mass off its centroid
 // the moment of it; a box of half the water's density placed at the draft of its weight stays there.
 // Cases made by mpsGenerate: still water 0.2 m deep at l0 = 0.01 m in a tank 1 m wide, the
-// stabilised set with dummy-particle walls (as tutorials/floatingBox).
+// default method (as tutorials/floatingBox).
 
 #include "TankCase.hpp"
 #include "../RigidBodyStateFile.hpp"
@@ -48,19 +48,16 @@ test::RunResult runBox(const std::filesystem::path& root, const std::string& geo
     writeFile(root, "constant/g", "dimensions [0 1 -2 0 0 0 0];\nvalue (0 -9.81 0);\n");
     writeFile(root, "constant/physicalProperties", "rho 1000;\n");
     writeFile(root, "constant/mpsModels",
-              "#includeEtc \"caseDicts/stabilised/mpsModels\"\n"
               "models (gravity rigidBodies collision shifting);\n"
               "rigidBodiesCoeffs { box { shapes (box); " + body + " } }\n");
     std::ostringstream control;
-    control << "#includeEtc \"caseDicts/stabilised/controlDict\"\n"
-            << "startFrom latestTime;\nstartTime 0;\nstopAt endTime;\nendTime " << endTime << ";\n"
+    control << "startFrom latestTime;\nstartTime 0;\nstopAt endTime;\nendTime " << endTime << ";\n"
             << "deltaT 0.001;\nwriteControl adjustableRunTime;\nwriteInterval " << endTime << ";\n"
             << "writeFormat binary;\nwritePrecision 10;\ntimeFormat general;\ntimePrecision 6;\n"
             << "adjustTimeStep yes;\nmaxCo 0.2;\nmaxDeltaT 0.001;\n"
             << "functions { bodies { type rigidBodyState; } }\n";
     writeFile(root, "system/controlDict", control.str());
-    writeFile(root, "system/mpsSchemes",
-              "#includeEtc \"caseDicts/stabilised/mpsSchemes\"\nwallBoundary dummyParticles;\n");
+    writeFile(root, "system/mpsSchemes", "");
     writeFile(root, "system/mpsSolution",
               "pressure { solver PCG; preconditioner diagonal; tolerance 1e-9; maxIter 2000; maxFailures 10; }\n");
     const auto generated = test::runTool("mpsGenerate", root);

@@ -64,14 +64,16 @@ void setModels(test::CaseFiles& files, const std::string& models)
 
 TEST_CASE("collision keeps two approaching particles apart", "[solver][models][collision]")
 {
-    // Two fluid particles in an empty tank, 2 l0 apart, closing at 2 m/s, no gravity.
+    // Two fluid particles in an empty tank, 2 l0 apart, closing at 2 m/s, no gravity; off
+    // line by l0/50, so that without collision they pass close by rather than through the
+    // same point (where every kernel weight, re/r - 1, is infinite).
     test::TankSpec spec;
     spec.tankColumns = 10;
     spec.tankRows = 10;
     spec.fluidColumns = 0;
     spec.fluidRows = 0;
     const ParticleFields fields =
-        test::emptyTankWith(spec, {Vector(0.04, 0.05, 0), Vector(0.06, 0.05, 0)}, {Vector(1, 0, 0), Vector(-1, 0, 0)});
+        test::emptyTankWith(spec, {Vector(0.04, 0.05, 0), Vector(0.06, 0.0502, 0)}, {Vector(1, 0, 0), Vector(-1, 0, 0)});
 
     test::CaseFiles files(spec);
     files.text["system/controlDict"] += "endTime 0.02;\nwriteInterval 0.02;\n";
@@ -87,12 +89,15 @@ TEST_CASE("collision keeps two approaching particles apart", "[solver][models][c
     CHECK(without.minPairDistance < 0.1);     // nothing else stops isolated particles
 }
 
-TEST_CASE("without shifting the dam break blows up", "[solver][models][shifting]")
+// Issue 16: standard MPS codes run a dam break without shifting, and so must the default
+// method. Shifting still keeps the pairs nearer the lattice spacing.
+TEST_CASE("without shifting the coarse dam break runs through the impact; shifting keeps pairs apart",
+          "[solver][models][shifting]")
 {
     const test::TankSpec spec = test::coarseDamBreak();
     test::CaseFiles files(spec);
     files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.5;\n";
-    files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\nwallBoundary dummyParticles;\n";
+    files.text["system/mpsSchemes"] += "domain { min (-0.2 -0.2 0); max (1.8 2.5 0); }\n";
     const ParticleFields initial = test::makeTank(spec);
     setModels(files, "gravity shifting collision");
     const Statistics with = runWithStatistics("shiftingOn", files, initial);
@@ -101,10 +106,9 @@ TEST_CASE("without shifting the dam break blows up", "[solver][models][shifting]
     INFO("min pair distance / l0: with shifting " << with.minPairDistance << ", without "
                                                  << without.minPairDistance << "\n" << without.log);
     REQUIRE(with.exitCode == 0);
+    REQUIRE(without.exitCode == 0);
+    CHECK_THAT(without.log, Catch::Contains("Particles removed (left the domain): 0,"));
     CHECK(with.minPairDistance > 0.5);
-    // Without shifting particles collapse onto each other and are shot out: the runaway check stops the run.
-    CHECK(without.exitCode == 1);
-    CHECK_THAT(without.log, Catch::Contains("the flow has blown up"));
     CHECK(with.minPairDistance > without.minPairDistance + 0.2);
 }
 

@@ -51,15 +51,8 @@ TEST_CASE("water in a heaving tank feels g plus the tank's acceleration", "[solv
         "rigidBodiesCoeffs { tank { shapes (tank); motion sinusoidal; amplitude (0 " + std::to_string(amplitude) +
         " 0); phase " + std::to_string(std::numbers::pi / 2) + "; omega " + std::to_string(omega) + "; } }\n";
     files.text["system/controlDict"] += "endTime 0.8;\nwriteInterval 0.2;\n";
-    // The stabilised set (the paper's defaults do not keep even a resting tank still),
-    // with its Neumann walls or with dummy-particle walls.
-    for (const std::string file : {"system/mpsSchemes", "constant/mpsModels", "system/controlDict"}) {
-        const std::string name = std::filesystem::path(file).filename().string();
-        files.text[file] = "#includeEtc \"caseDicts/stabilised/" + name + "\"\n" + files.text[file];
-    }
-    if (walls == "dummyParticles") {
-        files.text["system/mpsSchemes"] += "wallBoundary dummyParticles;\n";
-    }
+    // The default method, with its dummy-particle walls or with Neumann wall layers.
+    files.text["system/mpsSchemes"] += "wallBoundary " + walls + ";\n";
     const auto root = test::scratchCase("heavingTank-" + walls);
     const ParticleFields initial = test::makeTank(spec);
     files.write(root, initial);

@@ -1,7 +1,7 @@
 // A run stopped at t1 and restarted to t2 ends in the state of an uninterrupted run to t2,
 // bit for bit:
 // with the default neighbour search (a Verlet list, rebuilt from scratch at the restart)
-// and the default method, with the stabilised set, with a time-dependent frame
+// and the default method, with the paper's set, with a time-dependent frame
 // acceleration, with walls moving as a rigid body or floating, in binary and in ascii time folders, with either Courant speed, and in 3D;
 // and with the same runaway limit.
 
@@ -64,12 +64,12 @@ void checkRestart(const std::string& run, test::CaseFiles files, const ParticleF
           readUniformTime(Case(split), "0.06").get<label>("index"));
 }
 
-// The stabilised set's three files included ahead of the case's own entries.
-void includeStabilisedSet(test::CaseFiles& files)
+// The paper's set (etc/caseDicts/paper) at the end of the case's three files.
+void includePaperSet(test::CaseFiles& files)
 {
     for (const std::string file : {"system/mpsSchemes", "constant/mpsModels", "system/controlDict"}) {
         const std::string name = std::filesystem::path(file).filename().string();
-        files.text[file] = "#includeEtc \"caseDicts/stabilised/" + name + "\"\n" + files.text[file];
+        files.text[file] += "#includeEtc \"caseDicts/paper/" + name + "\"\n";
     }
 }
 
@@ -104,13 +104,13 @@ TEST_CASE("restart from a written time equals an uninterrupted run", "[solver][r
     checkRestart(courantSpeed, files, initial, spec.l0);
 }
 
-TEST_CASE("restart with the defaults, the stabilised set, a moving frame and both write formats",
+TEST_CASE("restart with the defaults, the paper's set, a moving frame and both write formats",
           "[solver][restart]")
 {
     const test::TankSpec spec = collapsingColumn();
     const ParticleFields initial = test::makeTank(spec);
     test::CaseFiles files(spec);
-    // The defaults: smallCellVerlet, the paper's schemes, BiCGSTAB with its default tolerance.
+    // The defaults: smallCellVerlet, the default method, BiCGSTAB with its default tolerance.
     files.text["system/mpsSchemes"] = "";
     files.text["system/mpsSolution"] = "pressure { }\n";
 
@@ -123,10 +123,10 @@ TEST_CASE("restart with the defaults, the stabilised set, a moving frame and bot
         files.text["system/controlDict"] += "writeFormat ascii;\nwritePrecision 17;\n";
         checkRestart("ascii", files, initial, spec.l0);
     }
-    SECTION("the stabilised set")
+    SECTION("the paper's set")
     {
-        includeStabilisedSet(files);
-        checkRestart("stabilised", files, initial, spec.l0);
+        includePaperSet(files);
+        checkRestart("paper", files, initial, spec.l0);
     }
     SECTION("a sinusoidal frame acceleration: the forcing continues in phase")
     {
@@ -167,13 +167,13 @@ TEST_CASE("restart in 3D equals an uninterrupted run", "[solver][restart][3D]")
     files.text["system/mpsSchemes"] = "";
     files.text["system/mpsSolution"] = "pressure { }\n";
 
-    SECTION("the defaults (the covered sphere)")
+    SECTION("the defaults")
     {
         checkRestart("3D-defaults", files, initial, spec.l0);
     }
-    SECTION("the stabilised set")
+    SECTION("the paper's set (the covered sphere)")
     {
-        includeStabilisedSet(files);
-        checkRestart("3D-stabilised", files, initial, spec.l0);
+        includePaperSet(files);
+        checkRestart("3D-paper", files, initial, spec.l0);
     }
 }

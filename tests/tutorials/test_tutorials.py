@@ -29,8 +29,8 @@ class Tutorials(unittest.TestCase):
         shutil.rmtree(cls.scratch, ignore_errors=True)
 
     def test_hydrostatic_stays_at_rest(self):
-        # The tutorial's stabilised settings (docs/solver.md, "Two sets of settings") keep
-        # the tank at rest: RMS probe speed over 0.5-1 s within 2 % of sqrt(g H).
+        # The default method keeps the tank at rest: RMS probe speed over 0.5-1 s within 2 %
+        # of sqrt(g H).
         folder = variants.run("hydrostatic", l0=0.01, end_time=1.0)
         m = caseMetrics.hydrostatic(folder)
         self.assertLess(m["speedRms"], 0.02 * m["speedScale"])

@@ -52,8 +52,8 @@ class Changes(unittest.TestCase):
         self.assertNotEqual(caseRunner.inputs_digest(self.folder.name), before)
 
     def test_an_edited_setting_set_changes_the_settings_digest(self):
-        os.makedirs(os.path.join(self.folder.name, "caseDicts", "stabilised"))
-        self.path = os.path.join(self.folder.name, "caseDicts", "stabilised", "mpsSchemes")
+        os.makedirs(os.path.join(self.folder.name, "caseDicts", "paper"))
+        self.path = os.path.join(self.folder.name, "caseDicts", "paper", "mpsSchemes")
         self.write("gradientCorrection yes;\n")
         before = caseRunner.settings_digest(self.folder.name)
         self.assertEqual(caseRunner.settings_digest(self.folder.name), before)

@@ -42,13 +42,13 @@ def appended(text):
     return change
 
 
-# The stabilised set of etc/caseDicts/stabilised (docs/solver.md, "Two sets of settings"),
-# included last so that it wins over the tutorial's own entries. Its Neumann walls make the
-# matrix non-symmetric: BiCGSTAB instead of a tutorial's PCG.
-STABILISED = {
-    "system/mpsSchemes": appended('#includeEtc "caseDicts/stabilised/mpsSchemes"\n'),
-    "constant/mpsModels": appended('#includeEtc "caseDicts/stabilised/mpsModels"\n'),
-    "system/controlDict": appended('#includeEtc "caseDicts/stabilised/controlDict"\n'),
+# The paper's schemes exactly as written (etc/caseDicts/paper), included last so that they
+# win over the tutorial's own entries. Its Neumann walls make the matrix non-symmetric:
+# BiCGSTAB instead of a tutorial's PCG.
+PAPER = {
+    "system/mpsSchemes": appended('#includeEtc "caseDicts/paper/mpsSchemes"\n'),
+    "constant/mpsModels": appended('#includeEtc "caseDicts/paper/mpsModels"\n'),
+    "system/controlDict": appended('#includeEtc "caseDicts/paper/controlDict"\n'),
     "system/mpsSolution": {"solver": "BiCGSTAB"},
 }
 
@@ -60,11 +60,12 @@ def _schemes(key, value):
 
 # name -> (what it changes, the changes)
 VARIANTS = {
-    "default": ("the tutorial's settings", {}),
-    "numberDensitySurface": ("freeSurface numberDensity (beta 0.97) instead of coveredCircle",
-                             _schemes("freeSurface", "numberDensity")),
-    "dummyWalls": ("wallBoundary dummyParticles instead of neumann",
-                   _schemes("wallBoundary", "dummyParticles")),
+    "default": ("the default method, as the tutorial runs it", {}),
+    "coveredCircleSurface": ("freeSurface coveredCircle instead of numberDensity",
+                             _schemes("freeSurface", "coveredCircle")),
+    "neumannLayersWalls": ("wallBoundary neumannLayers instead of dummyParticles, BiCGSTAB",
+                           dict(_schemes("wallBoundary", "neumannLayers"),
+                                **{"system/mpsSolution": {"solver": "BiCGSTAB"}})),
     "noECS": ("densityErrorCompensation no", _schemes("densityErrorCompensation", "no")),
     "noShifting": ("shifting model off", {"constant/mpsModels": without_model("shifting")}),
     "noCollision": ("collision model off", {"constant/mpsModels": without_model("collision")}),
@@ -72,9 +73,8 @@ VARIANTS = {
                       {"system/mpsSolution": {"tolerance": "1e-4"}}),
     "tolerance1e-6": ("pressure tolerance 1e-6 instead of 1e-8",
                       {"system/mpsSolution": {"tolerance": "1e-6"}}),
-    "stabilised": ("etc/caseDicts/stabilised: 2.1 l0 Laplacian, neumannLayers walls, corrected hydrostatic "
-                   "minimum-pressure gradient, mixed source (relaxation 0.05), shifting that stops closing "
-                   "pairs, approach Courant number", STABILISED),
+    "paper": ("etc/caseDicts/paper: the paper's schemes as written (4 l0 Laplacian, Neumann walls, "
+              "covered circle, full density source, negative pressures kept)", PAPER),
     "cellLinked": ("neighbourSearch cellLinked instead of smallCellVerlet",
                    _schemes("neighbourSearch", "cellLinked")),
 }

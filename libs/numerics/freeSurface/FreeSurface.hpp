@@ -20,7 +20,7 @@
 //     inside the water; the count keeps them from becoming p = 0 holes.
 //
 // Usage (system/mpsSchemes)
-//     freeSurface        coveredCircle;    // numberDensity | coveredCircle
+//     freeSurface        numberDensity;    // numberDensity (default) | coveredCircle
 //     freeSurfaceCoeffs  { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;   // 0.9 in 3D
 //                          neighbours 0.85; neighbourRadius 3.1; }   // the last two optional
 
@@ -39,7 +39,7 @@ enum class FreeSurfaceScheme { numberDensity, coveredCircle };
 const Selector<FreeSurfaceScheme>& freeSurfaceSchemes();
 
 struct FreeSurfaceSettings {
-    FreeSurfaceScheme scheme = FreeSurfaceScheme::coveredCircle;
+    FreeSurfaceScheme scheme = FreeSurfaceScheme::numberDensity;
     scalar beta = 0.97;
     scalar circleRadius = 1.0;  // in l0
     scalar coverRadius = 0;     // in l0; 0: the dimension's (defaultCoverRadius)

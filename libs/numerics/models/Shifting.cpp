@@ -1,6 +1,7 @@
 #include "numerics/models/Shifting.hpp"
 
 #include "numerics/Parallel.hpp"
+#include "numerics/walls/WallNormals.hpp"
 
 #include "core/Selector.hpp"
 
@@ -23,7 +24,7 @@ const Selector<ShiftVelocity>& shiftVelocities()
 } // namespace
 
 Shifting::Shifting(const ModelSetup& setup)
-    : r0_(setup.coeffs.getOrDefault<scalar>("r0", 0.99) * setup.kernel.l0), velocity_(shiftVelocities().select(setup.coeffs, "velocity", "unchanged"))
+    : r0_(setup.coeffs.getOrDefault<scalar>("r0", 0.99) * setup.kernel.l0), velocity_(shiftVelocities().select(setup.coeffs, "velocity", "approach"))
 {
     setup.coeffs.checkKeywords({"r0", "velocity"});
     if (!(r0_ > 0) || r0_ > setup.kernel.maxRadius()) {
@@ -44,6 +45,9 @@ void Shifting::shift(StepContext& context)
     constexpr auto dummy = static_cast<label>(ParticleType::dummy);
     shift_.assign(types.size(), Vector::Zero());
     velocityChange_.assign(types.size(), Vector::Zero());
+    if (velocity_ == ShiftVelocity::approach) {
+        wallNormals(list, x, types, context.kernel.l0, normals_);
+    }
 #pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (types[i] != fluid) {
@@ -51,6 +55,7 @@ void Shifting::shift(StepContext& context)
         }
         Vector dr = Vector::Zero();
         Vector du = Vector::Zero();
+        Vector wallStop = Vector::Zero();  // the largest approach across a wall surface within r0
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
             const auto j = list.indices[k];
             if (types[j] == dummy) {
@@ -62,18 +67,37 @@ void Shifting::shift(StepContext& context)
                 continue;
             }
             dr += (0.5 * (r0_ - r) / r) * away;
-            if (velocity_ == ShiftVelocity::approach) {
+            if (velocity_ != ShiftVelocity::approach) {
+                continue;
+            }
+            const scalar limit = (r0_ - r) / dt;
+            if (types[j] == fluid) {
+                // Along the line of centres, half each: j takes its half when its loop meets the pair.
                 const Vector e = away / r;
-                const bool fluidPair = types[j] == fluid;
-                const scalar closing = -(u[i] - (fluidPair ? u[j] : Vector::Zero())).dot(e);
+                const scalar closing = -(u[i] - u[j]).dot(e);
                 if (closing > 0) {
-                    // A fluid j takes the other half when its own loop meets the pair.
-                    du += (fluidPair ? 0.5 : 1.0) * std::min(closing, (r0_ - r) / dt) * e;
+                    du += 0.5 * std::min(closing, limit) * e;
                 }
+                continue;
+            }
+            // A wall stops the approach across its surface only, once, and lets the water
+            // slide along it (along the line of centres it acted as friction on the bed and
+            // held a dam-break surge back by 7 %); where its normal is unknown (a corner, an
+            // edge) along the line of centres. The wall is taken at rest: a moving wall
+            // pushes the water by its pressure alone, which the body's force counts.
+            const Vector& n = normals_[j];
+            const Vector e = n.squaredNorm() > 0 ? n : Vector(away / r);
+            const scalar closing = std::min(-u[i].dot(e), limit);
+            if (n.squaredNorm() == 0) {
+                if (closing > 0) {
+                    du += closing * e;
+                }
+            } else if (closing > wallStop.norm()) {
+                wallStop = closing * e;
             }
         }
         shift_[i] = dr;
-        velocityChange_[i] = velocity_ == ShiftVelocity::displacement ? Vector(dr / dt) : du;
+        velocityChange_[i] = velocity_ == ShiftVelocity::displacement ? Vector(dr / dt) : Vector(du + wallStop);
     }
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         x[i] += shift_[i];

@@ -8,7 +8,7 @@
 //     of l0).
 //
 //     velocity: what the shift does to the velocity.
-//       unchanged     (default, the paper's) nothing.
+//       unchanged     (the paper's) nothing.
 //       displacement  u_i += dr_i/dt, so that the velocity stays the rate at which the
 //                     particle moves. Without it a particle whose pressure force does not
 //                     balance gravity is held in place by the shifts while its velocity
@@ -16,15 +16,19 @@
 //                     each other's r0 is thrown apart at (r0 - r)/dt, which turns the
 //                     squeeze of an impact into a rebound (energy gains at impacts) and
 //                     pushes the film arriving at a wall away from it (late impacts).
-//       approach      every pair closer than r0 that is closing loses its approach speed
-//                     along the line of centres, at most (r0 - r)/dt, half to each fluid
-//                     particle, all to the fluid particle at a wall: the shift's pairs stop
-//                     closing in, momentum is kept, and no kinetic energy is added (an
-//                     inelastic contact, never a push). See docs/solver.md.
+//       approach      (default) every pair closer than r0 that is closing loses its
+//                     approach speed, at most (r0 - r)/dt: two fluid particles along their
+//                     line of centres, half each; a fluid particle at a wall across the
+//                     wall's surface (its normal, numerics/walls/WallNormals.hpp), once
+//                     however many wall particles are within r0, so that the water slides
+//                     along walls; at a corner or edge, where no normal is known, along each
+//                     line of centres. The shift's pairs stop closing in, momentum is kept,
+//                     and no kinetic energy is added (an inelastic contact, never a push).
+//                     See docs/solver.md.
 //
 // Usage
 //     constant/mpsModels:  models (gravity shifting);
-//                          shiftingCoeffs { r0 0.99; velocity unchanged; }  // r0 in l0
+//                          shiftingCoeffs { r0 0.99; velocity approach; }  // r0 in l0
 
 #include "numerics/models/ModelTable.hpp"
 
@@ -43,7 +47,7 @@ public:
 private:
     scalar r0_;
     ShiftVelocity velocity_;
-    std::vector<Vector> shift_, velocityChange_;
+    std::vector<Vector> shift_, velocityChange_, normals_;
 };
 
 } // namespace mps::numerics

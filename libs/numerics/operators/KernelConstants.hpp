@@ -7,7 +7,7 @@
 //     (normalised by its own n0 and lambda). A pair enters an operator when r_ij < re.
 //
 // Usage (system/mpsSchemes)
-//     supportRadii { numberDensity 2.1; gradient 2.1; laplacian 4.0; }   // in l0
+//     supportRadii { numberDensity 2.1; gradient 2.1; laplacian 2.1; }   // in l0 (the paper's Laplacian: 4.0)
 
 #include "core/Types.hpp"
 
@@ -16,7 +16,7 @@ namespace mps::numerics {
 struct SupportRadii {
     scalar numberDensity = 2.1;  // in units of l0
     scalar gradient = 2.1;
-    scalar laplacian = 4.0;
+    scalar laplacian = 2.1;
 };
 
 struct KernelConstants {

@@ -43,9 +43,9 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
         s.radii.gradient = supportRadius(*radii, "gradient", s.radii.gradient);
         s.radii.laplacian = supportRadius(*radii, "laplacian", s.radii.laplacian);
     }
-    s.gradient = gradientSchemes().select(dict, "gradient", "minimumPressure");
-    s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", false);
-    s.freeSurface.scheme = freeSurfaceSchemes().select(dict, "freeSurface", "coveredCircle");
+    s.gradient = gradientSchemes().select(dict, "gradient", "hydrostaticMinimumPressure");
+    s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", s.gradientCorrection);
+    s.freeSurface.scheme = freeSurfaceSchemes().select(dict, "freeSurface", "numberDensity");
     if (const Dictionary* coeffs = dict.findDict("freeSurfaceCoeffs")) {
         coeffs->checkKeywords({"beta", "circleRadius", "coverRadius", "points", "neighbours", "neighbourRadius"});
         s.freeSurface.beta = positive(*coeffs, "beta", s.freeSurface.beta);
@@ -70,12 +70,12 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
             s.freeSurface.neighbourRadius = supportRadius(*coeffs, "neighbourRadius", 0);
         }
     }
-    s.wallBoundary = WallTreatment::types().select(dict, "wallBoundary", "neumann");
+    s.wallBoundary = WallTreatment::types().select(dict, "wallBoundary", "dummyParticles");
     s.densityErrorCompensation = dict.getOrDefault<bool>("densityErrorCompensation", true);
     s.clampNegativePressure = dict.getOrDefault<bool>("clampNegativePressure", true);
     if (const Dictionary* equation = dict.findDict("pressureEquation")) {
         equation->checkKeywords({"relaxation", "compressibility", "divergenceSource"});
-        s.divergenceSource = equation->getOrDefault<bool>("divergenceSource", false);
+        s.divergenceSource = equation->getOrDefault<bool>("divergenceSource", s.divergenceSource);
         s.sourceRelaxation = equation->getOrDefault<scalar>("relaxation", s.sourceRelaxation);
         s.compressibility = equation->getOrDefault<scalar>("compressibility", s.compressibility);
         // Without the density source the divergence must drive the pressure on its own.

@@ -1,13 +1,18 @@
 #pragma once
 // Description
 //     The numerical choices of a run, read from system/mpsSchemes. Every entry is
-//     optional; the defaults are the paper's set-up.
+//     optional. The defaults are the one default method (docs/solver.md, "The default
+//     method"): the paper's projection, its density-error compensation and shifting, with
+//     the mixed divergence source, a 2.1 l0 Laplacian, the corrective matrix, the
+//     hydrostatic minimum-pressure gradient and standard walls with dummy layers; it meets
+//     every bound of the stability suite. The paper's schemes exactly as written are the
+//     named set etc/caseDicts/paper.
 //
-//     gradient: `minimumPressure` (default) replaces p_i by the minimum pressure of the
+//     gradient: `minimumPressure` replaces p_i by the minimum pressure of the
 //     neighbourhood (Koshizuka & Oka 1996), so every pair pushes particles apart and the
 //     tensile instability of the `standard` form (p_j - p_i) cannot clump particles in
 //     violent flows; `standard` is the plain operator, exact for linear fields.
-//     `hydrostaticMinimumPressure` takes min(p_i, min_j (p_j + rho |f| r_ij)), f the body
+//     `hydrostaticMinimumPressure` (default) takes min(p_i, min_j (p_j + rho |f| r_ij)), f the body
 //     force (less the walls' acceleration): a neighbour counts as low only where the
 //     pressure falls faster than at rest. Water at rest then feels the standard gradient,
 //     whereas the plain minimum turns the hydrostatic drop rho g l0 to the row above into
@@ -17,10 +22,10 @@
 //
 //     gradientCorrection: `yes` multiplies the gradient by Khayyer & Gotoh's (2011) corrective
 //     matrix, making it exact for linear fields on one-sided neighbourhoods: the top row of
-//     still water is then carried by rho g instead of about half of it. Off by default (the
-//     paper's operator); it costs a 2x2 inverse per particle.
+//     still water is then carried by rho g instead of about half of it. On by default (the
+//     paper's operator is without it); it costs a 2x2 (3x3) inverse per particle.
 //
-//     freeSurface: `numberDensity` flags n*_i < beta n0; `coveredCircle` (default, the
+//     freeSurface: `numberDensity` (default) flags n*_i < beta n0; `coveredCircle` (the
 //     paper's simplified Koh, Gao & Luo 2012 test) puts a circle of radius circleRadius
 //     around the particle, discretised by `points` points, and flags the particle when a
 //     point lies farther than coverRadius from every neighbour. circleRadius = 1 l0 and
@@ -30,15 +35,15 @@
 //     a sphere (numerics/freeSurface/FreeSurface.hpp) and coverRadius 0.9 l0 by default:
 //     on a cubic lattice the sphere's worst point is 0.765 l0 from every neighbour.
 //
-//     wallBoundary: `neumann` (default, the paper's) gives the single wall layer the
+//     wallBoundary: `neumann` (the paper's) gives the single wall layer the
 //     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
 //     dummies take no part. `neumannLayers` applies the same condition to every wall layer
 //     the case has (wall and dummy particles alike): all of them count in the number density
 //     and in the operators, so fluid beside a wall keeps a full neighbourhood, which the
 //     single layer cannot give the 4 l0 Laplacian. A wall particle whose nearest fluid particle is on the free
 //     surface is dry: p = 0, like the surface (extrapolated upwards from p_f = 0 it would
-//     be negative and suck the water line towards the wall). `dummyParticles` is the standard treatment: wall particles
-//     solve the pressure equation, dummy layers only count in number density.
+//     be negative and suck the water line towards the wall). `dummyParticles` (default) is the standard treatment: wall
+//     particles solve the pressure equation, dummy layers only count in number density.
 //
 //     clampNegativePressure: `yes` (default) sets negative pressures from the solve to zero,
 //     as Koshizuka & Oka's MPS does. The source rho (n0 - n*)/(n0 dt^2) turns the small
@@ -61,23 +66,24 @@
 //     p_w - p_f = (rho/dt) (u*_f - u_w).(r_w - r_f); walls then stay out of div u*. The
 //     centred divergence, like n*, does not see rows moving against each other, but unlike
 //     n* it is zero for a fluid at rest whatever its neighbourhood, so surface and wall
-//     truncation no longer drive pressure. Off by default (the paper's source). With it,
+//     truncation no longer drive pressure. On by default, with relaxation 0.05 (the paper's
+//     source alone is `divergenceSource no; relaxation 1`). With it,
 //     `relaxation 0` drops the density term; with `densityErrorCompensation no` as well, the
 //     step is the exact projection of incompressible flow, in which n is free to drift.
 //
 //     domain: the region particles may occupy, with its open faces (Domain.hpp).
 //
 // Usage
-//     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 4.0; } // in l0
-//     gradient                  minimumPressure;   // standard | minimumPressure | hydrostaticMinimumPressure
-//     gradientCorrection        no;
-//     freeSurface               coveredCircle;     // numberDensity | coveredCircle
+//     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 2.1; } // in l0
+//     gradient                  hydrostaticMinimumPressure;   // standard | minimumPressure | hydrostaticMinimumPressure
+//     gradientCorrection        yes;
+//     freeSurface               numberDensity;     // numberDensity | coveredCircle
 //     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
 //                               // optional in it: neighbours 0.85; neighbourRadius 3.1; (FreeSurface.hpp)
-//     wallBoundary              neumann;           // neumann | neumannLayers | dummyParticles
+//     wallBoundary              dummyParticles;    // neumann | neumannLayers | dummyParticles
 //     densityErrorCompensation  yes;
 //     clampNegativePressure     yes;
-//     pressureEquation          { relaxation 0.2; compressibility 0.45e-9; divergenceSource no; }
+//     pressureEquation          { relaxation 0.05; compressibility 0.45e-9; divergenceSource yes; }
 //     neighbourSearch           smallCellVerlet;
 //     neighbourSearchCoeffs     { skin 0.5; }      // in l0
 //     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); open (yMax); }   // optional
@@ -99,15 +105,15 @@ namespace mps::numerics {
 
 struct MpsSchemes {
     SupportRadii radii;
-    GradientScheme gradient = GradientScheme::minimumPressure;
-    bool gradientCorrection = false;  // Khayyer & Gotoh corrective matrix
+    GradientScheme gradient = GradientScheme::hydrostaticMinimumPressure;
+    bool gradientCorrection = true;  // Khayyer & Gotoh corrective matrix
     FreeSurfaceSettings freeSurface;
-    WallTreatment::Constructor::Function wallBoundary = nullptr;  // read() sets it (default neumann)
+    WallTreatment::Constructor::Function wallBoundary = nullptr;  // read() sets it (default dummyParticles)
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;
-    scalar sourceRelaxation = 0.2;
+    scalar sourceRelaxation = 0.05;
     scalar compressibility = 0.45e-9;  // 1/Pa
-    bool divergenceSource = false;
+    bool divergenceSource = true;
     NeighbourSearch::Constructor::Function neighbourSearch = nullptr;  // read() sets it (default smallCellVerlet)
     scalar skin = 0.5;  // in l0
     std::optional<Domain> domain;  // the lattice's default when absent (Domain.hpp)
