@@ -8,10 +8,11 @@
 // water's and the box's energy together (the box's kinetic, rotational about its centre
 // and potential) never above their start by more than 2 %.
 //
-// Open targets, [!mayfail] (measured 21 December 2026 at these settings): with the paper's
-// schemes the falling box's slam throws water out at 22 sqrt(2 g H) from 0.69 s on and
-// (in the full 2 s) the run stops at 1.1 s with 90 particles lost, and the water gains 4.5 % of its initial energy beyond the
-// piston's work. The stabilised set meets every bound.
+// The default method meets every bound (measured 21 December 2026, 07:28 UTC, commit
+// a15678c, at these settings): the piston's water loses nothing and its energy stays at
+// least 1.3 % of E0 below the start plus the piston's work (which is 0.50 E0 by 1 s); the
+// falling box's water loses nothing, and the water's and the box's energy together rise at
+// most 0.03 % above their start (in the free fall, before the slam) and end 2 % below it.
 
 #include "StabilityBounds.hpp"
 #include "../RigidBodyStateFile.hpp"
@@ -21,16 +22,15 @@ using namespace mps;
 
 namespace {
 
-const test::StabilityRun& piston(const std::string& settings = "")
+const test::StabilityRun& piston()
 {
-    return test::stabilityRun("fastPiston", {"-coarsen", "2", "-time", "0.5"}, settings);
+    return test::stabilityRun("fastPiston", {"-coarsen", "2", "-time", "0.5"});
 }
 
-// With the paper's schemes to 0.7 s: its slam throws water out from 0.69 s on, after which
-// the step falls to 2e-5 s and the run would take minutes to fail at 1.1 s.
-const test::StabilityRun& box(const std::string& settings = "")
+// To 1 s: the fall, the slam and the first heave.
+const test::StabilityRun& box()
 {
-    return test::stabilityRun("floatingBody", {"-coarsen", "2", "-time", settings.empty() ? "0.35" : "0.5"}, settings);
+    return test::stabilityRun("floatingBody", {"-coarsen", "2", "-time", "0.5"});
 }
 
 std::vector<std::vector<scalar>> bodyRows(const test::StabilityRun& run, const std::string& body)
@@ -84,37 +84,16 @@ void checkTotalEnergyOfWaterAndBox(const test::StabilityRun& run)
 
 } // namespace
 
-TEST_CASE("fast piston: a stable run, nothing lost", "[stability][fastPiston]")
+TEST_CASE("fast piston: stable, nothing lost, energy within the piston's work", "[stability][fastPiston]")
 {
     test::checkStableRun(piston());
     test::checkNoParticleLost(piston());
-}
-
-TEST_CASE("fast piston: energy within the piston's work (open target)", "[stability][fastPiston][!mayfail]")
-{
     checkEnergyWithinPistonWork(piston());
 }
 
-TEST_CASE("fast piston, stabilised set: a stable run, nothing lost, energy within the piston's work",
-          "[stability][fastPiston][stabilised]")
-{
-    test::checkStableRun(piston("stabilised"));
-    test::checkNoParticleLost(piston("stabilised"));
-    checkEnergyWithinPistonWork(piston("stabilised"));
-}
-
-TEST_CASE("falling box: a stable run, nothing lost, no energy gain (open target)",
-          "[stability][floatingBody][!mayfail]")
+TEST_CASE("falling box: stable, nothing lost, no energy gain", "[stability][floatingBody]")
 {
     test::checkStableRun(box());
     test::checkNoParticleLost(box());
     checkTotalEnergyOfWaterAndBox(box());
-}
-
-TEST_CASE("falling box, stabilised set: a stable run, nothing lost, no energy gain",
-          "[stability][floatingBody][stabilised]")
-{
-    test::checkStableRun(box("stabilised"));
-    test::checkNoParticleLost(box("stabilised"));
-    checkTotalEnergyOfWaterAndBox(box("stabilised"));
 }

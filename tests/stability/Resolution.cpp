@@ -4,15 +4,12 @@
 // stop with its fatal report naming time and step, leave no partly written time folder,
 // and every time folder it wrote must hold finite values only.
 //
-// Open targets, [!mayfail] (measured 13 December 2026): at maxCo 0.5 nine particles are
-// lost, the energy grows 2.2 % and the fastest particle reaches 3.8 sqrt(2 g H). At maxCo 5
-// the solver used to run to the end writing garbage (speeds of 470 m/s by step 18, 193 of
-// 200 particles lost); its runaway check now stops it at step 8, when 48 of the 200 particles
-// have left the domain or outrun 10 sqrt(2 g h) = 34 m/s. With the stabilised set
-// (etc/caseDicts/stabilised) the maxCo 0.5 run loses nothing and gains no energy (-0.03 %,
-// 22:20 UTC); its fastest particle, 1.65 sqrt(2 g H) today and 1.3 to 2.0 with maxCo or
-// the relaxation 10 to 20 % either way (which splash is fastest is chaotic; 2.2 at full
-// resolution), stays an open target.
+// The default method keeps the dam-break bounds at maxCo 0.5 (measured 21 December 2026,
+// 07:28 UTC, commit a15678c): nothing lost, the energy at most 0.31 % above the start, the
+// fastest particle 1.61 sqrt(2 g H) (1.47 to 1.83 with maxCo 0.4 to 0.6, maxDeltaT 0.8 ms,
+// the relaxation 0.04 or 0.06, or the allPairs or cellLinked search). At maxCo 5 the
+// runaway check stops the run at step 6 (t = 0.086 s), when 36 of the 200 particles have
+// left the domain or outrun 10 sqrt(2 g h).
 
 #include "StabilityBounds.hpp"
 
@@ -23,38 +20,20 @@ using namespace mps;
 
 namespace {
 
-const test::StabilityRun& fine(const std::string& settings = "")
+const test::StabilityRun& fine()
 {
-    return test::stabilityRun("fineResolution", {"-coarsen", "2", "-time", "1"}, settings);
+    return test::stabilityRun("fineResolution", {"-coarsen", "2", "-time", "1"});
 }
 
 } // namespace
 
-TEST_CASE("a dam break at maxCo 0.5: a stable run", "[stability][fineResolution]")
+TEST_CASE("a dam break at maxCo 0.5: stable, nothing lost, no energy gain, bounded speed",
+          "[stability][fineResolution]")
 {
     test::checkStableRun(fine());
-}
-
-TEST_CASE("a dam break at maxCo 0.5: nothing lost, no energy gain, bounded speed (open target)",
-          "[stability][fineResolution][!mayfail]")
-{
     test::checkNoParticleLost(fine());
     test::checkNoEnergyGain(fine());
     test::checkSpeedBound(fine(), 2);
-}
-
-TEST_CASE("a dam break at maxCo 0.5, stabilised set: stable, nothing lost, no energy gain",
-          "[stability][fineResolution][stabilised]")
-{
-    test::checkStableRun(fine("stabilised"));
-    test::checkNoParticleLost(fine("stabilised"));
-    test::checkNoEnergyGain(fine("stabilised"));
-}
-
-TEST_CASE("a dam break at maxCo 0.5, stabilised set: bounded speed (open target)",
-          "[stability][fineResolution][stabilised][!mayfail]")
-{
-    test::checkSpeedBound(fine("stabilised"), 2);
 }
 
 TEST_CASE("at maxCo 5 the solver writes only finite time folders", "[stability][largeCourant]")

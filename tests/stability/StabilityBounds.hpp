@@ -1,8 +1,8 @@
 #pragma once
 // Description
 //     The bounds of the "what stable means", each a function so that a case's test
-//     asserts those the solver meets today and a second, `[!mayfail]` test case the open
-//     targets (the bounds are the same physical ones in both; docs/stability.md):
+//     asserts those the solver meets and an open target it does not yet meet is a separate,
+//     `[!mayfail]` test case with the same physical bound (docs/stability.md):
 //     - a stable run: it ends normally with finite figures, no two particles come closer
 //       than collision's rmin = 0.3 l0, every pressure solve converges, and the mean number
 //       density error of interior particles stays below 5 % (beyond that the

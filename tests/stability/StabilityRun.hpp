@@ -9,7 +9,7 @@
 //
 // Usage
 //     const auto& run = mps::test::stabilityRun("damBreak", {"-coarsen", "2", "-time", "0.5"});
-//     const auto& stabilised = mps::test::stabilityRun("damBreak", {...}, "stabilised");
+//     const auto& paper = mps::test::stabilityRun("damBreak", {...}, "paper");
 //     REQUIRE(run.exitCode == 0);
 //     CHECK(run.min("minPairDistance") > 0.3);
 

@@ -5,16 +5,11 @@
 // column sinking or rising by 1 % of H/2); no free-surface particle appears more than 3 l0
 // below the surface; the interior number density stays within 1 % of n0 on average.
 //
-// With the paper's schemes, as committed, only the stable run is met; the rest is an open
-// target, [!mayfail]: the tank starts to slosh within 0.5 s (docs/history.md, "Still-tank
-// investigation"). Measured 13 December 2026 at these settings: 2.9 m/s (bound 0.042
-// m/s), energy +18 %, 31 surface particles deep inside, mean density error 1.2 %. Whether
-// a particle is thrown out of that sloshing depends on round-off: on 20 December 2026 the
-// five neighbour searches (the same pairs, summed in different orders) lost 1, 1, 2, 1
-// and 0 particles (allPairs, cellLinked, smallCellDirect, cellVerlet, smallCellVerlet),
-// so "nothing lost" is among the open targets. The stabilised set (etc/caseDicts/
-// stabilised) meets every bound: at most 9 mm/s, in the first steps, energy -0.00 %, none
-// deep, density error 0.02 % (22:20 UTC).
+// The default method meets every bound (measured 21 December 2026, 07:28 UTC, commit
+// a15678c, at these settings): nothing lost, the fastest particle 6.1 mm/s in the first
+// steps (t = 0.007 s) and below 1.5 mm/s from 1 s on (bound 42 mm/s), the energy within 0
+// and +0.05 % of the start, no surface particle deep in the water, mean interior density
+// error 0.06 %.
 
 #include "StabilityBounds.hpp"
 
@@ -22,52 +17,16 @@
 
 using namespace mps;
 
-namespace {
-
-const test::StabilityRun& stillTank(const std::string& settings = "")
+TEST_CASE("still water: stable, nothing lost, at rest, level surface, n near n0", "[stability][stillTank]")
 {
-    return test::stabilityRun("stillTank", {"-coarsen", "2", "-time", "0.2"}, settings);
-}
-
-scalar speedBound(const test::StabilityRun& run)
-{
-    return 0.03 * std::sqrt(9.81 * run.header.at("height"));
-}
-
-// Energy within 1 %, no surface particle deep inside, interior density within 1 % of n0.
-void checkLevelSurface(const test::StabilityRun& run)
-{
+    const auto& run = test::stabilityRun("stillTank", {"-coarsen", "2", "-time", "0.2"});
+    test::checkStableRun(run);
+    test::checkNoParticleLost(run);
+    const scalar speedBound = 0.03 * std::sqrt(9.81 * run.header.at("height"));
+    INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound << " m/s");
+    CHECK(run.max("maxSpeed") <= speedBound);
     CHECK(std::abs(run.min("energyChange")) <= 0.01);
     CHECK(run.max("energyChange") <= 0.01);
     CHECK(run.max("deepSurface") == 0);
     CHECK(run.mean("densityDeviation") <= 0.01);
-}
-
-} // namespace
-
-TEST_CASE("still water: a stable run", "[stability][stillTank]")
-{
-    test::checkStableRun(stillTank());
-}
-
-TEST_CASE("still water stays at rest with a level surface, nothing lost (open target)",
-          "[stability][stillTank][!mayfail]")
-{
-    const auto& run = stillTank();
-    test::checkNoParticleLost(run);
-    REQUIRE(!run.columns.empty());
-    INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound(run) << " m/s");
-    CHECK(run.max("maxSpeed") <= speedBound(run));
-    checkLevelSurface(run);
-}
-
-TEST_CASE("still water, stabilised set: stable, nothing lost, at rest, level surface, n near n0",
-          "[stability][stillTank][stabilised]")
-{
-    const auto& run = stillTank("stabilised");
-    test::checkStableRun(run);
-    test::checkNoParticleLost(run);
-    INFO("max speed " << run.max("maxSpeed") << " m/s, bound " << speedBound(run) << " m/s");
-    CHECK(run.max("maxSpeed") <= speedBound(run));
-    checkLevelSurface(run);
 }

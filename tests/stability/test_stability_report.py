@@ -95,6 +95,47 @@ class RunCase(unittest.TestCase):
             self.assertIn("runCase: no settings 'nope' (etc/caseDicts/nope/mpsSchemes)", result.stderr)
             self.assertFalse(os.path.exists(os.path.join(dest, "log.mpsSolve")))
 
+    def test_the_paper_set_ends_each_dictionary_and_is_recorded(self):
+        # Stand-ins for the tools on PATH: the copy's Allrun runs them, nothing is solved.
+        with tempfile.TemporaryDirectory() as folder:
+            tools = os.path.join(folder, "bin")
+            os.makedirs(tools)
+            for tool in ("mpsGenerate", "mpsSolve"):
+                path = os.path.join(tools, tool)
+                with open(path, "w") as stream:
+                    stream.write("#!/bin/sh\nexit 0\n")
+                os.chmod(path, 0o755)
+            dest = os.path.join(folder, "run")
+            environment = dict(os.environ, PATH=tools + os.pathsep + os.environ["PATH"])
+            result = subprocess.run([os.path.join(self.STABILITY, "runCase"), "-settings", "paper",
+                                     os.path.join(self.STABILITY, "stillTank"), dest],
+                                    capture_output=True, text=True, env=environment)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            for name in ("system/mpsSchemes", "constant/mpsModels", "system/controlDict"):
+                with open(os.path.join(dest, name)) as stream:
+                    last = stream.read().strip().splitlines()[-1]
+                self.assertEqual(last, '#includeEtc "caseDicts/paper/%s"' % name.split("/")[1])
+            with open(os.path.join(dest, "runInfo")) as stream:
+                self.assertIn("settings paper\n", stream.read())
+
+
+class Allreport(unittest.TestCase):
+    """tutorials/stability/Allreport's variants: the default method (all), the paper's set
+    (paper) and the default method without its models; any other name is refused before
+    anything runs."""
+
+    STABILITY = os.path.dirname(os.path.abspath(stability.__file__))
+
+    def test_an_unknown_variant_is_refused_naming_the_known_ones(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result = subprocess.run([os.path.join(self.STABILITY, "Allreport"), "-cases", "stillTank",
+                                     "-variants", "all stabilised", "-runs", folder],
+                                    capture_output=True, text=True)
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("Allreport: unknown variant 'stabilised' (all paper noShifting noCollision neither)",
+                          result.stderr)
+            self.assertEqual(os.listdir(folder), [])
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -64,7 +64,8 @@ def solver_log(run):
     path = os.path.join(run, "log.mpsSolve")
     if not os.path.exists(path):
         return "no log.mpsSolve", None
-    text = open(path, errors="replace").read()
+    with open(path, errors="replace") as stream:
+        text = stream.read()
     fatal = re.search(r"--> FATAL ERROR: *(.*)", text)
     seconds = re.search(r"^ExecutionTime = ([0-9.eE+-]+) s", text, re.MULTILINE)
     return (fatal.group(1).strip() if fatal else None,
