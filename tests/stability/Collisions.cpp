@@ -29,22 +29,14 @@ const test::StabilityRun& drop()
     return test::stabilityRun("dropImpact", {"-coarsen", "2", "-time", "0.5"});
 }
 
-void checkAllBounds(const test::StabilityRun& run)
-{
-    test::checkStableRun(run);
-    test::checkNoParticleLost(run);
-    test::checkNoEnergyGain(run);
-    test::checkSpeedBound(run, 2);
-}
-
 } // namespace
 
 TEST_CASE("colliding blocks: stable, nothing lost, no energy gain, bounded speed", "[stability][blockCollision]")
 {
-    checkAllBounds(blocks());
+    test::checkUnforcedFlowBounds(blocks());
 }
 
 TEST_CASE("drop into a pool: stable, nothing lost, no energy gain, bounded speed", "[stability][dropImpact]")
 {
-    checkAllBounds(drop());
+    test::checkUnforcedFlowBounds(drop());
 }

@@ -37,19 +37,11 @@ const test::StabilityRun& wedge()
     return test::stabilityRun("wedge", {"-coarsen", "2", "-time", "0.5"});
 }
 
-void checkAllBounds(const test::StabilityRun& run)
-{
-    test::checkStableRun(run);
-    test::checkNoParticleLost(run);
-    test::checkNoEnergyGain(run);
-    test::checkSpeedBound(run, 2);
-}
-
 } // namespace
 
 TEST_CASE("dam break: stable, nothing lost, no energy gain, bounded speed", "[stability][damBreak]")
 {
-    checkAllBounds(damBreak());
+    test::checkUnforcedFlowBounds(damBreak());
 }
 
 // Issue 16: standard MPS codes run this case without shifting, so must the default method.
@@ -68,10 +60,10 @@ TEST_CASE("dam break without shifting: nothing lost to 0.6 s (open target)",
 
 TEST_CASE("dam break over a wedge: stable, nothing lost, no energy gain, bounded speed", "[stability][wedge]")
 {
-    checkAllBounds(wedge());
+    test::checkUnforcedFlowBounds(wedge());
 }
 
 TEST_CASE("3D dam break: stable, nothing lost, no energy gain, bounded speed", "[stability][damBreak3D][3D]")
 {
-    checkAllBounds(damBreak3D());
+    test::checkUnforcedFlowBounds(damBreak3D());
 }

@@ -58,4 +58,14 @@ inline void checkSpeedBound(const StabilityRun& run, scalar bound)
     CHECK(run.max("speedRatio") <= bound);
 }
 
+// Every bound of an unforced violent flow (dam breaks, collisions, drops): stable, nothing
+// lost, no energy gain, no particle faster than 2 sqrt(2 g H).
+inline void checkUnforcedFlowBounds(const StabilityRun& run)
+{
+    checkStableRun(run);
+    checkNoParticleLost(run);
+    checkNoEnergyGain(run);
+    checkSpeedBound(run, 2);
+}
+
 } // namespace mps::test
