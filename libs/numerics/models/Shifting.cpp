@@ -56,6 +56,7 @@ void Shifting::shift(StepContext& context)
         Vector dr = Vector::Zero();
         Vector du = Vector::Zero();
         Vector wallStop = Vector::Zero();  // the largest approach across a wall surface within r0
+        scalar wallStopSpeed = 0;
         for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
             const auto j = list.indices[k];
             if (types[j] == dummy) {
@@ -86,14 +87,18 @@ void Shifting::shift(StepContext& context)
             // edge) along the line of centres. The wall is taken at rest: a moving wall
             // pushes the water by its pressure alone, which the body's force counts.
             const Vector& n = normals_[j];
-            const Vector e = n.squaredNorm() > 0 ? n : Vector(away / r);
-            const scalar closing = std::min(-u[i].dot(e), limit);
             if (n.squaredNorm() == 0) {
+                const Vector e = away / r;
+                const scalar closing = std::min(-u[i].dot(e), limit);
                 if (closing > 0) {
                     du += closing * e;
                 }
-            } else if (closing > wallStop.norm()) {
-                wallStop = closing * e;
+                continue;
+            }
+            const scalar closing = std::min(-u[i].dot(n), limit);
+            if (closing > wallStopSpeed) {
+                wallStopSpeed = closing;
+                wallStop = closing * n;
             }
         }
         shift_[i] = dr;
