@@ -3,7 +3,7 @@
 //     0.6 x 0.3 m water column in a 1.61 x 0.6 m tank, l0 = 0.005 m, 120 x 60 = 7200 fluid
 //     particles, one wall and two dummy layers) for a fixed physical time, built in code in
 //     a temporary case, once per setting: the default method with the models gravity,
-//     shifting and collision and the tutorials' pressure tolerance 1e-8, then the settings
+//     shifting and collision and the tutorials' pressure tolerance 1e-6, then the settings
 //     the study weighs and the paper's set. For each it prints the stage table,
 //     and at the end one line per setting: steps, processor and wall time, microseconds per
 //     fluid particle-step and the ratio of its processor time to the default's, all from the
@@ -11,7 +11,7 @@
 //
 // Usage
 //     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]
-//     settings: default defaultBiCGSTAB defaultCHOLMOD tolerance1e-6 coveredCircleSurface
+//     settings: default defaultBiCGSTAB defaultCHOLMOD tolerance1e-8 coveredCircleSurface
 //               neumannLayersWalls paper (default all)
 
 #include "TankCase.hpp"
@@ -40,17 +40,17 @@ struct Setting {
 constexpr const char* conjugateGradients = "solver PCG; preconditioner diagonal;";
 
 const Setting settings[] = {
-    {"default", "the default method (the solver's defaults), conjugate gradients", "", "", "", "1e-8",
+    {"default", "the default method (the solver's defaults), conjugate gradients", "", "", "", "1e-6",
      conjugateGradients},
-    {"defaultBiCGSTAB", "the default method, BiCGSTAB", "", "", "", "1e-8"},
-    {"defaultCHOLMOD", "the default method, direct Cholesky (CHOLMOD)", "", "", "", "1e-8", "solver CHOLMOD;"},
-    {"tolerance1e-6", "pressure tolerance 1e-6 instead of 1e-8", "", "", "", "1e-6", conjugateGradients},
+    {"defaultBiCGSTAB", "the default method, BiCGSTAB", "", "", "", "1e-6"},
+    {"defaultCHOLMOD", "the default method, direct Cholesky (CHOLMOD)", "", "", "", "1e-6", "solver CHOLMOD;"},
+    {"tolerance1e-8", "pressure tolerance 1e-8 instead of 1e-6", "", "", "", "1e-8", conjugateGradients},
     {"coveredCircleSurface", "freeSurface coveredCircle instead of numberDensity", "freeSurface coveredCircle;\n",
-     "", "", "1e-8", conjugateGradients},
+     "", "", "1e-6", conjugateGradients},
     {"neumannLayersWalls", "wallBoundary neumannLayers instead of dummyParticles, BiCGSTAB",
-     "wallBoundary neumannLayers;\n", "", "", "1e-8"},
+     "wallBoundary neumannLayers;\n", "", "", "1e-6"},
     {"paper", "etc/caseDicts/paper, BiCGSTAB", "#includeEtc \"caseDicts/paper/mpsSchemes\"\n",
-     "#includeEtc \"caseDicts/paper/mpsModels\"\n", "#includeEtc \"caseDicts/paper/controlDict\"\n", "1e-8"},
+     "#includeEtc \"caseDicts/paper/mpsModels\"\n", "#includeEtc \"caseDicts/paper/controlDict\"\n", "1e-6"},
 };
 
 struct Measured {

@@ -69,10 +69,10 @@ VARIANTS = {
     "noECS": ("densityErrorCompensation no", _schemes("densityErrorCompensation", "no")),
     "noShifting": ("shifting model off", {"constant/mpsModels": without_model("shifting")}),
     "noCollision": ("collision model off", {"constant/mpsModels": without_model("collision")}),
-    "tolerance1e-4": ("pressure tolerance 1e-4 instead of 1e-8",
+    "tolerance1e-4": ("pressure tolerance 1e-4 instead of 1e-6",
                       {"system/mpsSolution": {"tolerance": "1e-4"}}),
-    "tolerance1e-6": ("pressure tolerance 1e-6 instead of 1e-8",
-                      {"system/mpsSolution": {"tolerance": "1e-6"}}),
+    "tolerance1e-8": ("pressure tolerance 1e-8 instead of 1e-6",
+                      {"system/mpsSolution": {"tolerance": "1e-8"}}),
     "paper": ("etc/caseDicts/paper: the paper's schemes as written (4 l0 Laplacian, Neumann walls, "
               "covered circle, full density source, negative pressures kept)", PAPER),
     "cellLinked": ("neighbourSearch cellLinked instead of smallCellVerlet",

@@ -27,7 +27,7 @@
 //         preconditioner  diagonal;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky, BoomerAMG (PCG)
 //         dropTolerance   1e-4;       // ILUT only
 //         fillFactor      10;         // ILUT only
-//         tolerance       1e-8;
+//         tolerance       1e-6;
 //         maxIter         1000;
 //         maxFailures     10;         // non-converged solves in a row before giving up
 //     }
@@ -52,7 +52,7 @@ using DenseVector = Eigen::VectorXd;
 struct PressureSolverSettings {
     scalar dropTolerance = 1e-4;
     int fillFactor = 10;
-    scalar tolerance = 1e-8;
+    scalar tolerance = 1e-6;
     int maxIter = 1000;
     int maxFailures = 10;
     BoomerAMGSettings boomerAMG;

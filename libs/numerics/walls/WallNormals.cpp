@@ -1,6 +1,7 @@
 #include "numerics/walls/WallNormals.hpp"
 
 #include "core/ParticleFields.hpp"
+#include "numerics/Parallel.hpp"
 
 #include <limits>
 
@@ -20,6 +21,8 @@ void wallNormals(const NeighbourList& list, std::span<const Vector> positions, s
     const scalar alongWall = 1.1 * l0;  // the neighbours on the wall's own line
     const std::size_t count = list.particleCount();
     normals.assign(count, Vector::Zero());
+    const auto parallel = static_cast<std::ptrdiff_t>(count) > parallelThreshold;
+#pragma omp parallel for schedule(static) if (parallel)
     for (std::size_t i = 0; i < count; ++i) {
         if (types[i] != wall) {
             continue;
@@ -42,6 +45,7 @@ void wallNormals(const NeighbourList& list, std::span<const Vector> positions, s
             normals[i] = moment.normalized();
         }
     }
+#pragma omp parallel for schedule(static) if (parallel)
     for (std::size_t i = 0; i < count; ++i) {
         if (types[i] != dummy) {
             continue;
