@@ -124,17 +124,20 @@ SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, Dense
         return rz;
     };
 
+    // The search direction's product comes from the recurrence M p = M z + beta M p_old, so
+    // that the matrix product (of z), the new direction and p.Mp share one loop: two loops,
+    // and two barriers, an iteration.
     int iterations = 0;
-    scalar rz = 0;
-    if (rr > threshold) {
-        rz = precondition();
-        p = z;
-    }
+    scalar rz = rr > threshold ? precondition() : 0;
+    scalar beta = 0;
+    p.setZero();
+    q.setZero();
     while (rr > threshold && iterations < maxIter) {
         scalar pq = 0;
 #pragma omp parallel for schedule(static) reduction(+ : pq) if (parallel)
         for (Index i = 0; i < n; ++i) {
-            q[i] = -rowProduct(A, i, p);
+            p[i] = z[i] + beta * p[i];
+            q[i] = -rowProduct(A, i, z) + beta * q[i];
             pq += p[i] * q[i];
         }
         if (!(pq > 0)) {
@@ -161,19 +164,12 @@ SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, Dense
                 r[i] -= alpha * q[i];
                 rr += r[i] * r[i];
             }
+            if (rr > threshold) {
+                rz = precondition();
+            }
         }
         ++iterations;
-        if (!(rr > threshold)) {
-            break;
-        }
-        if (!inverseDiagonal) {
-            rz = precondition();
-        }
-        const scalar beta = rz / previous;
-#pragma omp parallel for schedule(static) if (parallel)
-        for (Index i = 0; i < n; ++i) {
-            p[i] = z[i] + beta * p[i];
-        }
+        beta = rz / previous;
     }
     const scalar residual = std::sqrt(rr / bb);
     return {iterations, residual, residual <= tolerance && x.allFinite()};

@@ -6,7 +6,7 @@
 //     most the tolerance (from the initial guess x; x = 0 when b = 0).
 //
 //     Written here rather than taken from Eigen for the threads: every vector operation of
-//     an iteration runs on the OpenMP threads, fused into three loops each thread takes on
+//     an iteration runs on the OpenMP threads, fused into two loops each thread takes on
 //     the same rows every time (Eigen's conjugate gradients run only the matrix product in
 //     parallel, on rows that move between threads). In the damBreak tutorial to 0.3 s the
 //     solve took 0.93 of the time of Eigen's on one thread and 0.75 on two (docs/history.md,
