@@ -37,22 +37,16 @@ void numberDensity(const NeighbourList& list, scalar re, Mask neighbourMask, std
 
 namespace {
 
-// Khayyer & Gotoh's corrective matrix: the inverse of sum_j w r_ij r_ij^T / r_ij^2 over the
-// first `dimension` components, which makes the gradient exact for linear fields in any
-// neighbourhood. False when the neighbourhood is too thin to invert (a lone splash particle,
-// a single row): the uncorrected operator is used there.
-bool invertMoment(const Eigen::Matrix3d& moment, int dimension, Eigen::Matrix3d& inverse)
+template <int Dim> using Matrix = Eigen::Matrix<scalar, Dim, Dim>;
+template <int Dim> using Offset = Eigen::Matrix<scalar, Dim, 1>;
+
+// Khayyer & Gotoh's corrective matrix: the inverse of sum_j w r_ij r_ij^T / r_ij^2, which
+// makes the gradient exact for linear fields in any neighbourhood. False when the
+// neighbourhood is too thin to invert (a lone splash particle, a single row): the
+// uncorrected operator is used there.
+template <int Dim> bool invertMoment(const Matrix<Dim>& moment, Matrix<Dim>& inverse)
 {
-    inverse.setZero();
-    if (dimension == 2) {
-        const Eigen::Matrix2d m = moment.topLeftCorner<2, 2>();
-        if (!(m.determinant() > 1e-3 * m.trace() * m.trace())) {
-            return false;
-        }
-        inverse.topLeftCorner<2, 2>() = m.inverse();
-        return true;
-    }
-    if (!(moment.determinant() > 1e-3 * std::pow(moment.trace(), 3))) {
+    if (!(moment.determinant() > 1e-3 * std::pow(moment.trace(), Dim))) {
         return false;
     }
     inverse = moment.inverse();
@@ -61,9 +55,10 @@ bool invertMoment(const Eigen::Matrix3d& moment, int dimension, Eigen::Matrix3d&
 
 // Calls visit(j, w / r_ij^2, r_j - r_i) for the neighbours j of i within re that `mask`
 // admits, and accumulates the corrective moment sum_j w/r^2 r_ij r_ij^T when asked to.
-template <class Visit>
+// Dim components only: in 2D the third is zero, and 2 x 2 moments are half the work.
+template <int Dim, class Visit>
 void visitGradientPairs(const NeighbourList& list, std::size_t i, scalar re, Mask mask,
-                        std::span<const Vector> positions, bool withMoment, Eigen::Matrix3d& moment,
+                        std::span<const Vector> positions, bool withMoment, Matrix<Dim>& moment,
                         Visit&& visit)
 {
     moment.setZero();
@@ -72,28 +67,27 @@ void visitGradientPairs(const NeighbourList& list, std::size_t i, scalar re, Mas
         const scalar r = list.distances[k];
         if (r < re && mask[j]) {
             const scalar weight = (re / r - 1) / (r * r);
-            const Vector rij = positions[j] - positions[i];
+            const Offset<Dim> rij = (positions[j] - positions[i]).template head<Dim>();
             visit(j, weight, rij);
             if (withMoment) {
-                moment += weight * rij * rij.transpose();
+                moment.noalias() += weight * rij * rij.transpose();
             }
         }
     }
 }
 
-} // namespace
-
-void gradient(const NeighbourList& list, const KernelConstants& kernel, const GradientForm& form,
-              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
-              Mask minimumMask, Mask targetMask, std::span<Vector> result)
+template <int Dim>
+void gradientIn(const NeighbourList& list, const KernelConstants& kernel, const GradientForm& form,
+                std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
+                Mask minimumMask, Mask targetMask, std::span<Vector> result)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
     const scalar factor = kernel.dimension / kernel.n0Gradient;
 #pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
+        result[i].setZero();
         if (!targetMask[i]) {
-            result[i].setZero();
             continue;
         }
         // The reference min(phi_i, min_j (phi_j + s r_ij)): with s = 0 the neighbourhood's
@@ -109,21 +103,24 @@ void gradient(const NeighbourList& list, const KernelConstants& kernel, const Gr
                 }
             }
         }
-        Vector sum = Vector::Zero();
-        Eigen::Matrix3d moment;
-        visitGradientPairs(list, static_cast<std::size_t>(i), re, neighbourMask, positions, form.correctiveMatrix,
-                           moment, [&](std::uint32_t j, scalar weight, const Vector& rij) {
-                               sum += ((phi[j] - reference) * weight) * rij;
-                           });
-        Eigen::Matrix3d inverse;
-        result[i] = form.correctiveMatrix && invertMoment(moment, kernel.dimension, inverse) ? Vector(inverse * sum)
-                                                                                        : Vector(factor * sum);
+        Offset<Dim> sum = Offset<Dim>::Zero();
+        Matrix<Dim> moment;
+        visitGradientPairs<Dim>(list, static_cast<std::size_t>(i), re, neighbourMask, positions,
+                                form.correctiveMatrix, moment,
+                                [&](std::uint32_t j, scalar weight, const Offset<Dim>& rij) {
+                                    sum += ((phi[j] - reference) * weight) * rij;
+                                });
+        Matrix<Dim> inverse;
+        result[i].template head<Dim>() =
+            form.correctiveMatrix && invertMoment<Dim>(moment, inverse) ? Offset<Dim>(inverse * sum)
+                                                                         : Offset<Dim>(factor * sum);
     }
 }
 
-void divergence(const NeighbourList& list, const KernelConstants& kernel, bool correctiveMatrix,
-                std::span<const Vector> positions, std::span<const Vector> u, Mask neighbourMask,
-                Mask targetMask, std::span<scalar> result)
+template <int Dim>
+void divergenceIn(const NeighbourList& list, const KernelConstants& kernel, bool correctiveMatrix,
+                  std::span<const Vector> positions, std::span<const Vector> u, Mask neighbourMask,
+                  Mask targetMask, std::span<scalar> result)
 {
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
@@ -135,16 +132,41 @@ void divergence(const NeighbourList& list, const KernelConstants& kernel, bool c
             continue;
         }
         // sum_j w/r^2 (u_j - u_i)(r_j - r_i)^T: its trace is the plain divergence sum.
-        Eigen::Matrix3d velocityMoment = Eigen::Matrix3d::Zero();
-        Eigen::Matrix3d moment;
-        visitGradientPairs(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix, moment,
-                           [&](std::uint32_t j, scalar weight, const Vector& rij) {
-                               velocityMoment += weight * (u[j] - u[i]) * rij.transpose();
-                           });
-        Eigen::Matrix3d inverse;
-        result[i] = correctiveMatrix && invertMoment(moment, kernel.dimension, inverse)
-                        ? (velocityMoment * inverse).trace()
-                        : factor * velocityMoment.trace();
+        Matrix<Dim> velocityMoment = Matrix<Dim>::Zero();
+        Matrix<Dim> moment;
+        const Offset<Dim> ui = u[i].template head<Dim>();
+        visitGradientPairs<Dim>(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix,
+                                moment, [&](std::uint32_t j, scalar weight, const Offset<Dim>& rij) {
+                                    velocityMoment.noalias() +=
+                                        (weight * (u[j].template head<Dim>() - ui)) * rij.transpose();
+                                });
+        Matrix<Dim> inverse;
+        result[i] = correctiveMatrix && invertMoment<Dim>(moment, inverse) ? (velocityMoment * inverse).trace()
+                                                                             : factor * velocityMoment.trace();
+    }
+}
+
+} // namespace
+
+void gradient(const NeighbourList& list, const KernelConstants& kernel, const GradientForm& form,
+              std::span<const Vector> positions, std::span<const scalar> phi, Mask neighbourMask,
+              Mask minimumMask, Mask targetMask, std::span<Vector> result)
+{
+    if (kernel.dimension == 2) {
+        gradientIn<2>(list, kernel, form, positions, phi, neighbourMask, minimumMask, targetMask, result);
+    } else {
+        gradientIn<3>(list, kernel, form, positions, phi, neighbourMask, minimumMask, targetMask, result);
+    }
+}
+
+void divergence(const NeighbourList& list, const KernelConstants& kernel, bool correctiveMatrix,
+                std::span<const Vector> positions, std::span<const Vector> u, Mask neighbourMask,
+                Mask targetMask, std::span<scalar> result)
+{
+    if (kernel.dimension == 2) {
+        divergenceIn<2>(list, kernel, correctiveMatrix, positions, u, neighbourMask, targetMask, result);
+    } else {
+        divergenceIn<3>(list, kernel, correctiveMatrix, positions, u, neighbourMask, targetMask, result);
     }
 }
 
