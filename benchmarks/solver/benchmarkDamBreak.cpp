@@ -11,7 +11,7 @@
 //
 // Usage
 //     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]
-//     settings: default defaultBiCGSTAB defaultCHOLMOD tolerance1e-8 coveredCircleSurface
+//     settings: default defaultDiagonal defaultBiCGSTAB defaultCHOLMOD tolerance1e-8 coveredCircleSurface
 //               neumannLayersWalls paper (default all)
 
 #include "TankCase.hpp"
@@ -34,20 +34,19 @@ struct Setting {
     const char* models;    // appended to constant/mpsModels
     const char* control;   // appended to system/controlDict
     const char* tolerance; // of the pressure solve
-    const char* solver = "solver BiCGSTAB; preconditioner diagonal;";
+    const char* solver = "";  // the solver's default: PCG (twoLevel), BiCGSTAB for Neumann walls
 };
 
-constexpr const char* conjugateGradients = "solver PCG; preconditioner diagonal;";
-
 const Setting settings[] = {
-    {"default", "the default method (the solver's defaults), conjugate gradients", "", "", "", "1e-6",
-     conjugateGradients},
-    {"defaultBiCGSTAB", "the default method, BiCGSTAB", "", "", "", "1e-6"},
+    {"default", "the default method (the solver's defaults: two-level conjugate gradients)", "", "", "", "1e-6"},
+    {"defaultDiagonal", "the default method, diagonally preconditioned conjugate gradients", "", "", "", "1e-6",
+     "solver PCG; preconditioner diagonal;"},
+    {"defaultBiCGSTAB", "the default method, BiCGSTAB", "", "", "", "1e-6", "solver BiCGSTAB; preconditioner diagonal;"},
     {"defaultCHOLMOD", "the default method, direct Cholesky (CHOLMOD)", "", "", "", "1e-6", "solver CHOLMOD;"},
-    {"tolerance1e-8", "pressure tolerance 1e-8 instead of 1e-6", "", "", "", "1e-8", conjugateGradients},
+    {"tolerance1e-8", "pressure tolerance 1e-8 instead of 1e-6", "", "", "", "1e-8"},
     {"coveredCircleSurface", "freeSurface coveredCircle instead of numberDensity", "freeSurface coveredCircle;\n",
-     "", "", "1e-6", conjugateGradients},
-    {"neumannLayersWalls", "wallBoundary neumannLayers instead of dummyParticles, BiCGSTAB",
+     "", "", "1e-6"},
+    {"neumannLayersWalls", "wallBoundary neumannLayers instead of dummyParticles (so BiCGSTAB)",
      "wallBoundary neumannLayers;\n", "", "", "1e-6"},
     {"paper", "etc/caseDicts/paper, BiCGSTAB", "#includeEtc \"caseDicts/paper/mpsSchemes\"\n",
      "#includeEtc \"caseDicts/paper/mpsModels\"\n", "#includeEtc \"caseDicts/paper/controlDict\"\n", "1e-6"},

@@ -51,7 +51,7 @@ TEST_CASE("conjugate gradients find a known solution, on one thread and on two",
     const SparseMatrix A = laplacian(60);  // 3600 unknowns: above the threads' threshold
     const DenseVector exact = DenseVector::LinSpaced(A.rows(), -1, 2).array().sin();
     const DenseVector b = A * exact;
-    for (const std::string name : {"none", "diagonal", "incompleteCholesky", "BoomerAMG"}) {
+    for (const std::string name : {"none", "diagonal", "incompleteCholesky", "BoomerAMG", "twoLevel"}) {
         INFO(name);
         const auto p = preconditioner(name, A);
         DenseVector solutions[2];

@@ -8,10 +8,12 @@
 #include "numerics/operators/Operators.hpp"
 #include "numerics/pressure/PressurePoisson.hpp"
 #include "numerics/pressure/PressureSolver.hpp"
+#include "numerics/pressure/TwoLevelPreconditioner.hpp"
 #include "numerics/walls/NeumannWalls.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 using namespace mps;
@@ -124,7 +126,7 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     }
     const DenseVector lu = solveWith("UMFPACK", standard);
     CHECK((solveWith("CHOLMOD", standard) - lu).norm() < 1e-9 * lu.norm());
-    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky", "BoomerAMG"}) {
+    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky", "BoomerAMG", "twoLevel"}) {
         INFO("PCG (" << preconditioner << ")");
         CHECK((solveWith("PCG", standard, preconditioner) - lu).norm() < 1e-7 * lu.norm());
     }
@@ -163,6 +165,80 @@ TEST_CASE("BoomerAMG gives the direct solver's pressure in iterations that hardl
     CHECK(4 * iterations[1] <= diagonalIterations[1]);
 }
 
+TEST_CASE("the two-level preconditioner gives the direct solver's pressure in iterations that hardly grow "
+          "with the size", "[pressure][twoLevel]")
+{
+    // 16 times the unknowns: the diagonal preconditioner's iterations grow about as the
+    // square root of the count (4 times); with aggregates of a fixed width the coarse
+    // problem takes the long waves, and the iterations grow at most twice.
+    int iterations[2] = {0, 0};
+    int diagonalIterations[2] = {0, 0};
+    for (const int size : {0, 1}) {
+        const int side = size == 0 ? 20 : 80;
+        const Column column(side, side);
+        const PressureSystem system = column.assemble("dummyParticles");
+        const DenseVector direct = solveWith("CHOLMOD", system);
+        DenseVector x;
+        iterations[size] = solveWith("PCG", system, "twoLevel", 1e-10, x).iterations;
+        CHECK((x - direct).norm() < 1e-8 * direct.norm());
+        diagonalIterations[size] = solveWith("PCG", system, "diagonal", 1e-10, x).iterations;
+    }
+    INFO("twoLevel iterations " << iterations[0] << " -> " << iterations[1] << ", diagonal "
+                                << diagonalIterations[0] << " -> " << diagonalIterations[1]);
+    CHECK(iterations[1] <= 2 * iterations[0]);
+    CHECK(diagonalIterations[1] >= 3 * diagonalIterations[0]);
+    CHECK(2 * iterations[1] <= diagonalIterations[1]);
+}
+
+TEST_CASE("the two-level preconditioner's aggregates are connected and cover every unknown", "[pressure][twoLevel]")
+{
+    const Column column(30, 30);
+    const PressureSystem system = column.assemble("dummyParticles");
+    const Dictionary dict = Dictionary::parse("preconditioner twoLevel; aggregateDepth 2;", "pressure");
+    TwoLevelPreconditioner p(PressureSolverSettings::read(dict));
+    REQUIRE(p.setUp(system.matrix));
+    const std::vector<int>& aggregateOf = p.aggregates();
+    REQUIRE(aggregateOf.size() == static_cast<std::size_t>(system.matrix.rows()));
+    const int count = *std::max_element(aggregateOf.begin(), aggregateOf.end()) + 1;
+    // Every unknown in an aggregate, each aggregate reached from its first member through
+    // its own members (breadth first over the matrix graph), within two hops.
+    std::vector<int> members(static_cast<std::size_t>(count), 0);
+    for (const int a : aggregateOf) {
+        REQUIRE(a >= 0);
+        ++members[static_cast<std::size_t>(a)];
+    }
+    std::vector<int> reached(static_cast<std::size_t>(count), 0);
+    std::vector<int> hops(aggregateOf.size(), -1);
+    const SparseMatrix& A = system.matrix;
+    for (int a = 0; a < count; ++a) {
+        const int seed = static_cast<int>(std::find(aggregateOf.begin(), aggregateOf.end(), a) - aggregateOf.begin());
+        std::vector<int> front{seed};
+        hops[seed] = 0;
+        reached[a] = 1;
+        while (!front.empty()) {
+            std::vector<int> next;
+            for (const int i : front) {
+                for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+                    const int j = A.innerIndexPtr()[k];
+                    if (aggregateOf[j] == a && hops[j] < 0) {
+                        hops[j] = hops[i] + 1;
+                        ++reached[a];
+                        next.push_back(j);
+                    }
+                }
+            }
+            front.swap(next);
+        }
+    }
+    CHECK(reached == members);
+    CHECK(*std::max_element(hops.begin(), hops.end()) <= 2);
+    // Aggregates of about the 2-hop neighbourhood: far fewer than the unknowns.
+    CHECK(count * 10 < static_cast<int>(aggregateOf.size()));
+
+    const Dictionary zero = Dictionary::parse("preconditioner twoLevel; aggregateDepth 0;", "pressure");
+    CHECK_THROWS_WITH(PressureSolverSettings::read(zero), Catch::Contains("aggregateDepth must be at least 1"));
+}
+
 TEST_CASE("an unknown BoomerAMG setting names its file, line and the valid ones", "[pressure][multigrid]")
 {
     const Dictionary coarsening = Dictionary::parse(
@@ -179,6 +255,18 @@ TEST_CASE("an unknown BoomerAMG setting names its file, line and the valid ones"
                       Catch::Contains("strongThreshold must lie between 0 and 1, not 1.5"));
 }
 
+TEST_CASE("the default pressure solver: two-level conjugate gradients for a symmetric matrix, else BiCGSTAB",
+          "[pressure]")
+{
+    const Dictionary empty = Dictionary::parse("", "pressure");
+    CHECK(PressureSolver::New(empty, {}, true)->description() == "PCG (twoLevel)");
+    CHECK(PressureSolver::New(empty, {}, false)->description() == "BiCGSTAB (diagonal)");
+    const Dictionary pcg = Dictionary::parse("solver PCG;", "pressure");
+    CHECK(PressureSolver::New(pcg, {}, true)->description() == "PCG (twoLevel)");
+    const Dictionary bicgstab = Dictionary::parse("solver BiCGSTAB;", "pressure");
+    CHECK(PressureSolver::New(bicgstab, {}, true)->description() == "BiCGSTAB (diagonal)");
+}
+
 TEST_CASE("an unknown pressure solver lists the valid ones", "[pressure]")
 {
     const Dictionary dict = Dictionary::parse("pressure\n{\n    solver GMRES;\n}", "mpsSolution");
@@ -192,7 +280,7 @@ TEST_CASE("a preconditioner of the other iterative solver is refused", "[pressur
     const Dictionary pcg = Dictionary::parse("solver PCG; preconditioner ILUT;", "pressure");
     CHECK_THROWS_WITH(PressureSolver::New(pcg, {}),
                       Catch::Contains("unknown PCG preconditioner 'ILUT'; valid names: BoomerAMG diagonal "
-                                      "incompleteCholesky none"));
+                                      "incompleteCholesky none twoLevel"));
     const Dictionary bicgstab = Dictionary::parse("solver BiCGSTAB; preconditioner incompleteCholesky;", "pressure");
     CHECK_THROWS_WITH(PressureSolver::New(bicgstab, {}),
                       Catch::Contains("unknown BiCGSTAB preconditioner 'incompleteCholesky'; valid names: ILUT "

@@ -67,7 +67,7 @@ TEST_CASE("CHOLMOD and PCG are refused for the non-symmetric Neumann wall matrix
             f.text["system/mpsSolution"] = "pressure { solver " + solver + "; }\n";
             f.text["system/mpsSchemes"] += "wallBoundary neumann;\n";
         }, "keyword 'solver' in dictionary 'mpsSolution.pressure': pressure solver " + solver +
-               (solver == "PCG" ? " (diagonal)" : "") + " needs a symmetric matrix");
+               (solver == "PCG" ? " (twoLevel)" : "") + " needs a symmetric matrix");
     }
 }
 

@@ -110,7 +110,7 @@ TEST_CASE("restart with the defaults, the paper's set, a moving frame and both w
     const test::TankSpec spec = collapsingColumn();
     const ParticleFields initial = test::makeTank(spec);
     test::CaseFiles files(spec);
-    // The defaults: smallCellVerlet, the default method, BiCGSTAB with its default tolerance.
+    // The defaults: smallCellVerlet, the default method, two-level PCG with its default tolerance.
     files.text["system/mpsSchemes"] = "";
     files.text["system/mpsSolution"] = "pressure { }\n";
 

@@ -43,14 +43,25 @@ def appended(text):
 
 
 # The paper's schemes exactly as written (etc/caseDicts/paper), included last so that they
-# win over the tutorial's own entries. Its Neumann walls make the matrix non-symmetric:
-# BiCGSTAB instead of a tutorial's PCG.
+# win over the tutorial's own entries. Its Neumann walls make the matrix non-symmetric: the
+# solver's default is then BiCGSTAB.
 PAPER = {
     "system/mpsSchemes": appended('#includeEtc "caseDicts/paper/mpsSchemes"\n'),
     "constant/mpsModels": appended('#includeEtc "caseDicts/paper/mpsModels"\n'),
     "system/controlDict": appended('#includeEtc "caseDicts/paper/controlDict"\n'),
-    "system/mpsSolution": {"solver": "BiCGSTAB"},
 }
+
+
+def _pressure(key, value):
+    """Adds `key value;` to the pressure dictionary of system/mpsSolution (before maxIter)."""
+    def change(text):
+        changed, count = re.subn(r"^(\s*)maxIter", r"\g<1>%s %s;\n\g<1>maxIter" % (key, value), text,
+                                 count=1, flags=re.M)
+        if count == 0:
+            raise KeyError("system/mpsSolution: no 'maxIter' line in the pressure dictionary to add %s before" % key)
+        return changed
+    change.__name__ = "pressure %s %s" % (key, value)
+    return {"system/mpsSolution": change}
 
 
 def _schemes(key, value):
@@ -63,12 +74,13 @@ VARIANTS = {
     "default": ("the default method, as the tutorial runs it", {}),
     "coveredCircleSurface": ("freeSurface coveredCircle instead of numberDensity",
                              _schemes("freeSurface", "coveredCircle")),
-    "neumannLayersWalls": ("wallBoundary neumannLayers instead of dummyParticles, BiCGSTAB",
-                           dict(_schemes("wallBoundary", "neumannLayers"),
-                                **{"system/mpsSolution": {"solver": "BiCGSTAB"}})),
+    "neumannLayersWalls": ("wallBoundary neumannLayers instead of dummyParticles (so BiCGSTAB)",
+                           _schemes("wallBoundary", "neumannLayers")),
     "noECS": ("densityErrorCompensation no", _schemes("densityErrorCompensation", "no")),
     "noShifting": ("shifting model off", {"constant/mpsModels": without_model("shifting")}),
     "noCollision": ("collision model off", {"constant/mpsModels": without_model("collision")}),
+    "diagonalPreconditioner": ("preconditioner diagonal instead of twoLevel",
+                               _pressure("preconditioner", "diagonal")),
     "tolerance1e-4": ("pressure tolerance 1e-4 instead of 1e-6",
                       {"system/mpsSolution": {"tolerance": "1e-4"}}),
     "tolerance1e-8": ("pressure tolerance 1e-8 instead of 1e-6",

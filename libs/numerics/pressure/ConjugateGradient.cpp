@@ -2,6 +2,7 @@
 
 #include "numerics/Parallel.hpp"
 #include "numerics/pressure/BoomerAMG.hpp"
+#include "numerics/pressure/TwoLevelPreconditioner.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
 
@@ -79,6 +80,7 @@ const Selector<Constructor::Function>& preconditioners()
         {"diagonal", Constructor::of<DiagonalPreconditioner<false>>},
         {"incompleteCholesky", Constructor::of<IncompleteCholeskyPreconditioner>},
         {"BoomerAMG", Constructor::of<BoomerAMGPreconditioner>},
+        {"twoLevel", Constructor::of<TwoLevelPreconditioner>},
     });
     return table;
 }
@@ -88,7 +90,7 @@ const Selector<Constructor::Function>& preconditioners()
 std::unique_ptr<PCGPreconditioner> PCGPreconditioner::New(const Dictionary& pressure,
                                                           const PressureSolverSettings& settings)
 {
-    return preconditioners().select(pressure, "preconditioner", "diagonal")(settings);
+    return preconditioners().select(pressure, "preconditioner", "twoLevel")(settings);
 }
 
 SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, DenseVector& x,

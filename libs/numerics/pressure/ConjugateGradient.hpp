@@ -13,8 +13,9 @@
 //     "Issue 17, second measurements").
 //
 //     Preconditioners (PCGPreconditioner::New): none, diagonal (fused into the loops),
-//     incompleteCholesky (Eigen's IncompleteCholesky of M) and BoomerAMG (hypre's
-//     multigrid, pressure/BoomerAMG.hpp).
+//     incompleteCholesky (Eigen's IncompleteCholesky of M), BoomerAMG (hypre's multigrid,
+//     pressure/BoomerAMG.hpp) and twoLevel (the diagonal with a coarse correction on
+//     aggregates, pressure/TwoLevelPreconditioner.hpp; the default).
 
 #include "numerics/pressure/PressureSolver.hpp"
 
@@ -33,8 +34,9 @@ public:
     // loops after the first apply().
     virtual const DenseVector* inverseDiagonal() const { return nullptr; }
 
-    // none | diagonal | incompleteCholesky | BoomerAMG: `preconditioner` of the `pressure`
-    // dictionary (diagonal by default); an unknown name is an Error naming the valid ones.
+    // none | diagonal | incompleteCholesky | BoomerAMG | twoLevel: `preconditioner` of the
+    // `pressure` dictionary (twoLevel by default); an unknown name is an Error naming the
+    // valid ones.
     static std::unique_ptr<PCGPreconditioner> New(const Dictionary& pressure, const PressureSolverSettings& settings);
 };
 

@@ -143,7 +143,7 @@ const Selector<SolverType>& solverTypes()
 PressureSolverSettings PressureSolverSettings::read(const Dictionary& dict)
 {
     std::vector<std::string> keywords{"solver", "preconditioner", "dropTolerance", "fillFactor", "tolerance",
-                                      "maxIter", "maxFailures"};
+                                      "maxIter", "maxFailures", "aggregateDepth"};
     keywords.insert(keywords.end(), std::begin(boomerAMGKeywords), std::end(boomerAMGKeywords));
     dict.checkKeywords(keywords);
     PressureSolverSettings s;
@@ -162,18 +162,25 @@ PressureSolverSettings PressureSolverSettings::read(const Dictionary& dict)
     if (s.maxFailures < 1) {
         throw dict.error("maxFailures", "maxFailures must be at least 1");
     }
+    s.aggregateDepth = dict.getOrDefault<int>("aggregateDepth", s.aggregateDepth);
+    if (s.aggregateDepth < 1) {
+        throw dict.error("aggregateDepth", "aggregateDepth must be at least 1");
+    }
     s.boomerAMG = BoomerAMGSettings::read(dict);
     return s;
 }
 
-std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& dict, const PressureSolverSettings& settings)
+std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& dict, const PressureSolverSettings& settings,
+                                                    bool symmetricMatrix)
 {
-    const SolverType& type = solverTypes().select(dict, "solver", "BiCGSTAB");
-    const std::string solver = dict.getOrDefault<std::string>("solver", "BiCGSTAB");
+    const char* defaultSolver = symmetricMatrix ? "PCG" : "BiCGSTAB";
+    const SolverType& type = solverTypes().select(dict, "solver", defaultSolver);
+    const std::string solver = dict.getOrDefault<std::string>("solver", defaultSolver);
     if (type.direct) {
         return type.direct(settings, solver);
     }
-    const std::string preconditioner = dict.getOrDefault<std::string>("preconditioner", "diagonal");
+    const std::string preconditioner =
+        dict.getOrDefault<std::string>("preconditioner", type.conjugateGradient ? "twoLevel" : "diagonal");
     const std::string description = solver + " (" + preconditioner + ")";
     if (type.conjugateGradient) {
         return std::make_unique<ConjugateGradientSolver>(settings, description, PCGPreconditioner::New(dict, settings));

@@ -23,8 +23,8 @@
 // Usage (system/mpsSolution)
 //     pressure
 //     {
-//         solver          BiCGSTAB;   // BiCGSTAB | PCG | UMFPACK | KLU | CHOLMOD
-//         preconditioner  diagonal;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky, BoomerAMG (PCG)
+//         solver          PCG;        // BiCGSTAB | PCG | UMFPACK | KLU | CHOLMOD
+//         preconditioner  twoLevel;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky, BoomerAMG, twoLevel (PCG)
 //         dropTolerance   1e-4;       // ILUT only
 //         fillFactor      10;         // ILUT only
 //         tolerance       1e-6;
@@ -55,6 +55,7 @@ struct PressureSolverSettings {
     scalar tolerance = 1e-6;
     int maxIter = 1000;
     int maxFailures = 10;
+    int aggregateDepth = 2;  // twoLevel: neighbour hops from an aggregate's seed
     BoomerAMGSettings boomerAMG;
 
     // Reads and checks the `pressure` dictionary (solver and preconditioner: New()).
@@ -78,10 +79,12 @@ public:
     // "BiCGSTAB (diagonal)", "UMFPACK", ...: for the log.
     virtual std::string description() const = 0;
 
-    // The `solver` of the `pressure` dictionary (BiCGSTAB by default) and, for a Krylov
-    // solver, its `preconditioner` (diagonal by default); an unknown name, or a
+    // The `solver` of the `pressure` dictionary and, for a Krylov solver, its
+    // `preconditioner`. By default PCG with the two-level preconditioner for a symmetric
+    // matrix (the standard walls'), else BiCGSTAB with the diagonal; an unknown name, or a
     // preconditioner of the other Krylov solver, is an Error naming the valid ones.
-    static std::unique_ptr<PressureSolver> New(const Dictionary& pressure, const PressureSolverSettings& settings);
+    static std::unique_ptr<PressureSolver> New(const Dictionary& pressure, const PressureSolverSettings& settings,
+                                               bool symmetricMatrix = true);
     // Constructors take the settings and the description for the log.
     using Constructor = Factory<PressureSolver, const PressureSolverSettings&, std::string>;
 };

@@ -119,7 +119,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
     const Dictionary solution = case_.readSystem("mpsSolution");
     const Dictionary& pressure = solution.subDict("pressure");
     pressureSettings_ = PressureSolverSettings::read(pressure);
-    pressureSolver_ = PressureSolver::New(pressure, pressureSettings_);
+    pressureSolver_ = PressureSolver::New(pressure, pressureSettings_, walls_->symmetricMatrix());
     if (pressureSolver_->needsSymmetricMatrix() && !walls_->symmetricMatrix()) {
         throw pressure.error("solver", "pressure solver " + pressureSolver_->description() +
                                            " needs a symmetric matrix, but the Neumann walls substituted into the "

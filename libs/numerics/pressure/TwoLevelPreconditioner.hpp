@@ -1,0 +1,60 @@
+#pragma once
+// Description
+//     A two-level preconditioner for the conjugate gradients: the diagonal of M = -A plus a
+//     correction on aggregates of neighbouring unknowns,
+//         P^-1 r = D^-1 r + Z E^-1 Z^T r,   E = Z^T M Z,
+//     where column a of Z is 1 on the unknowns of aggregate a and 0 elsewhere (additive
+//     two-level Schwarz with a piecewise-constant coarse space, as in aggregation
+//     multigrid). The diagonal alone leaves the long-wave pressure modes, the ones that
+//     carry a hydrostatic or impact field across the tank, to be found one neighbour per
+//     iteration; the coarse problem solves them at once, so the iterations grow with the
+//     aggregate's width instead of the domain's.
+//
+//     The aggregates are grown from the matrix graph alone (greedy, breadth first, to
+//     `aggregateDepth` neighbour hops from a seed), so the preconditioner needs no
+//     positions and follows the free surface wherever it goes. E is sparse (an aggregate
+//     touches its neighbours only) and factorised by a sparse Cholesky every setUp; at
+//     the tutorial's size both cost less than a tenth of the solve.
+//
+//     Against hypre's BoomerAMG (pressure/BoomerAMG.hpp) on the 7200-particle dam break: a
+//     V-cycle hierarchy costs more to build every step than it saves at that size; two
+//     levels are cheap to build. For large cases (10^5 particles and more) BoomerAMG's
+//     iterations stay flat where these grow.
+//
+// Usage: `preconditioner twoLevel;` with the PCG solver; `aggregateDepth` (default 2).
+
+#include "numerics/pressure/ConjugateGradient.hpp"
+
+#include <Eigen/SparseCholesky>
+
+#include <vector>
+
+namespace mps::numerics {
+
+class TwoLevelPreconditioner final : public PCGPreconditioner {
+public:
+    explicit TwoLevelPreconditioner(const PressureSolverSettings& settings);
+
+    bool setUp(const SparseMatrix& A) override;
+    void apply(const DenseVector& r, DenseVector& z) const override;
+
+    // The aggregate of each unknown after setUp (for tests).
+    const std::vector<int>& aggregates() const { return aggregateOf_; }
+
+private:
+    using CoarseMatrix = Eigen::SparseMatrix<scalar, Eigen::ColMajor, int>;
+
+    void aggregate(const SparseMatrix& A);
+    bool factoriseCoarse(const SparseMatrix& A);
+
+    int depth_;
+    DenseVector inverseDiagonal_;
+    std::vector<int> aggregateOf_;
+    std::vector<int> members_;      // the unknowns, aggregate by aggregate
+    std::vector<int> memberStart_;  // aggregate a: members_[memberStart_[a], memberStart_[a + 1])
+    bool coarse_ = false;  // false when E could not be factorised: the diagonal alone
+    Eigen::SimplicialLLT<CoarseMatrix> coarseSolver_;
+    mutable DenseVector coarseResidual_;
+};
+
+} // namespace mps::numerics
