@@ -141,53 +141,56 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     }
 }
 
-TEST_CASE("BoomerAMG gives the direct solver's pressure in iterations that hardly grow with the size",
-          "[pressure][multigrid]")
+namespace {
+
+// PCG iterations to 1e-10 with `preconditioner` and with the diagonal on a 20 x 20 and an
+// 80 x 80 column (16 times the unknowns), each solution checked against CHOLMOD's.
+struct IterationsBySize {
+    int small = 0, large = 0, diagonalSmall = 0, diagonalLarge = 0;
+};
+
+IterationsBySize iterationsBySize(const std::string& preconditioner)
 {
-    // 16 times the unknowns: the diagonal preconditioner's iterations grow about as the
-    // square root of the count (4 times), multigrid's at most as its fourth root (twice).
-    int iterations[2] = {0, 0};
-    int diagonalIterations[2] = {0, 0};
-    for (const int size : {0, 1}) {
-        const int side = size == 0 ? 20 : 80;
+    IterationsBySize counts;
+    for (const int side : {20, 80}) {
         const Column column(side, side);
         const PressureSystem system = column.assemble("dummyParticles");
         const DenseVector direct = solveWith("CHOLMOD", system);
         DenseVector x;
-        iterations[size] = solveWith("PCG", system, "BoomerAMG", 1e-10, x).iterations;
+        const int iterations = solveWith("PCG", system, preconditioner, 1e-10, x).iterations;
         CHECK((x - direct).norm() < 1e-8 * direct.norm());
-        diagonalIterations[size] = solveWith("PCG", system, "diagonal", 1e-10, x).iterations;
+        const int diagonal = solveWith("PCG", system, "diagonal", 1e-10, x).iterations;
+        (side == 20 ? counts.small : counts.large) = iterations;
+        (side == 20 ? counts.diagonalSmall : counts.diagonalLarge) = diagonal;
     }
-    INFO("BoomerAMG iterations " << iterations[0] << " -> " << iterations[1] << ", diagonal "
-                                 << diagonalIterations[0] << " -> " << diagonalIterations[1]);
-    CHECK(iterations[1] <= 2 * iterations[0]);
-    CHECK(diagonalIterations[1] >= 3 * diagonalIterations[0]);
-    CHECK(4 * iterations[1] <= diagonalIterations[1]);
+    INFO(preconditioner << " iterations " << counts.small << " -> " << counts.large << ", diagonal "
+                        << counts.diagonalSmall << " -> " << counts.diagonalLarge);
+    // The diagonal preconditioner's iterations grow about as the square root of the count.
+    CHECK(counts.diagonalLarge >= 3 * counts.diagonalSmall);
+    return counts;
+}
+
+} // namespace
+
+TEST_CASE("BoomerAMG gives the direct solver's pressure in iterations that hardly grow with the size",
+          "[pressure][multigrid]")
+{
+    // Multigrid's iterations grow at most as the fourth root of the count (twice).
+    const IterationsBySize counts = iterationsBySize("BoomerAMG");
+    CAPTURE(counts.small, counts.large, counts.diagonalLarge);
+    CHECK(counts.large <= 2 * counts.small);
+    CHECK(4 * counts.large <= counts.diagonalLarge);
 }
 
 TEST_CASE("the two-level preconditioner gives the direct solver's pressure in iterations that hardly grow "
           "with the size", "[pressure][twoLevel]")
 {
-    // 16 times the unknowns: the diagonal preconditioner's iterations grow about as the
-    // square root of the count (4 times); with aggregates of a fixed width the coarse
-    // problem takes the long waves, and the iterations grow at most twice.
-    int iterations[2] = {0, 0};
-    int diagonalIterations[2] = {0, 0};
-    for (const int size : {0, 1}) {
-        const int side = size == 0 ? 20 : 80;
-        const Column column(side, side);
-        const PressureSystem system = column.assemble("dummyParticles");
-        const DenseVector direct = solveWith("CHOLMOD", system);
-        DenseVector x;
-        iterations[size] = solveWith("PCG", system, "twoLevel", 1e-10, x).iterations;
-        CHECK((x - direct).norm() < 1e-8 * direct.norm());
-        diagonalIterations[size] = solveWith("PCG", system, "diagonal", 1e-10, x).iterations;
-    }
-    INFO("twoLevel iterations " << iterations[0] << " -> " << iterations[1] << ", diagonal "
-                                << diagonalIterations[0] << " -> " << diagonalIterations[1]);
-    CHECK(iterations[1] <= 2 * iterations[0]);
-    CHECK(diagonalIterations[1] >= 3 * diagonalIterations[0]);
-    CHECK(2 * iterations[1] <= diagonalIterations[1]);
+    // With aggregates of a fixed width the coarse problem takes the long waves, and the
+    // iterations grow at most twice.
+    const IterationsBySize counts = iterationsBySize("twoLevel");
+    CAPTURE(counts.small, counts.large, counts.diagonalLarge);
+    CHECK(counts.large <= 2 * counts.small);
+    CHECK(2 * counts.large <= counts.diagonalLarge);
 }
 
 TEST_CASE("the two-level preconditioner's aggregates are connected and cover every unknown", "[pressure][twoLevel]")
