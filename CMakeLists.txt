@@ -30,11 +30,17 @@ if(MPS_SANITIZE)
 endif()
 
 option(MPS_BUILD_TESTS "Build the Catch2 test suite" ON)
+# MPI and hypre (whose BoomerAMG is one pressure preconditioner; Debian builds it on MPI).
+# OFF builds the one-machine suite without either: `preconditioner BoomerAMG` is then an
+# error that says so.
+option(MPS_MPI "Build with MPI and hypre" ON)
 option(MPS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)
-find_package(HYPRE REQUIRED)
+if(MPS_MPI)
+    find_package(HYPRE REQUIRED)
+endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOXML)
 # g++ 12 implements OpenMP 4.5; nothing here needs more.

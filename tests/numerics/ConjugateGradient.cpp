@@ -51,7 +51,11 @@ TEST_CASE("conjugate gradients find a known solution, on one thread and on two",
     const SparseMatrix A = laplacian(60);  // 3600 unknowns: above the threads' threshold
     const DenseVector exact = DenseVector::LinSpaced(A.rows(), -1, 2).array().sin();
     const DenseVector b = A * exact;
-    for (const std::string name : {"none", "diagonal", "incompleteCholesky", "BoomerAMG", "twoLevel"}) {
+    for (const std::string name : {"none", "diagonal", "incompleteCholesky",
+#ifdef MPS_HAVE_HYPRE
+                                   "BoomerAMG",
+#endif
+                                   "twoLevel"}) {
         INFO(name);
         const auto p = preconditioner(name, A);
         DenseVector solutions[2];

@@ -126,7 +126,11 @@ TEST_CASE("solvers agree, and each wall treatment gives the expected matrix", "[
     }
     const DenseVector lu = solveWith("UMFPACK", standard);
     CHECK((solveWith("CHOLMOD", standard) - lu).norm() < 1e-9 * lu.norm());
-    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky", "BoomerAMG", "twoLevel"}) {
+    for (const std::string preconditioner : {"none", "diagonal", "incompleteCholesky",
+#ifdef MPS_HAVE_HYPRE
+                                             "BoomerAMG",
+#endif
+                                             "twoLevel"}) {
         INFO("PCG (" << preconditioner << ")");
         CHECK((solveWith("PCG", standard, preconditioner) - lu).norm() < 1e-7 * lu.norm());
     }
@@ -172,6 +176,7 @@ IterationsBySize iterationsBySize(const std::string& preconditioner)
 
 } // namespace
 
+#ifdef MPS_HAVE_HYPRE
 TEST_CASE("BoomerAMG gives the direct solver's pressure in iterations that hardly grow with the size",
           "[pressure][multigrid]")
 {
@@ -181,6 +186,18 @@ TEST_CASE("BoomerAMG gives the direct solver's pressure in iterations that hardl
     CHECK(counts.large <= 2 * counts.small);
     CHECK(4 * counts.large <= counts.diagonalLarge);
 }
+#else
+TEST_CASE("a build without hypre refuses BoomerAMG and says why", "[pressure][multigrid]")
+{
+    const Dictionary dict = Dictionary::parse("pressure\n{\n    solver PCG;\n    preconditioner BoomerAMG;\n}",
+                                              "mpsSolution");
+    const Dictionary& pressure = dict.subDict("pressure");
+    CHECK_THROWS_WITH(PressureSolver::New(pressure, PressureSolverSettings::read(pressure)),
+                      "mpsSolution:4: keyword 'preconditioner' in dictionary 'mpsSolution.pressure': preconditioner "
+                      "BoomerAMG is hypre's, and this build has no hypre (configured with -DMPS_MPI=OFF); use "
+                      "twoLevel, or build with -DMPS_MPI=ON");
+}
+#endif
 
 TEST_CASE("the two-level preconditioner gives the direct solver's pressure in iterations that hardly grow "
           "with the size", "[pressure][twoLevel]")
@@ -281,9 +298,13 @@ TEST_CASE("an unknown pressure solver lists the valid ones", "[pressure]")
 TEST_CASE("a preconditioner of the other iterative solver is refused", "[pressure]")
 {
     const Dictionary pcg = Dictionary::parse("solver PCG; preconditioner ILUT;", "pressure");
+#ifdef MPS_HAVE_HYPRE
+    const std::string pcgNames = "BoomerAMG diagonal incompleteCholesky none twoLevel";
+#else
+    const std::string pcgNames = "diagonal incompleteCholesky none twoLevel";
+#endif
     CHECK_THROWS_WITH(PressureSolver::New(pcg, {}),
-                      Catch::Contains("unknown PCG preconditioner 'ILUT'; valid names: BoomerAMG diagonal "
-                                      "incompleteCholesky none twoLevel"));
+                      Catch::Contains("unknown PCG preconditioner 'ILUT'; valid names: " + pcgNames));
     const Dictionary bicgstab = Dictionary::parse("solver BiCGSTAB; preconditioner incompleteCholesky;", "pressure");
     CHECK_THROWS_WITH(PressureSolver::New(bicgstab, {}),
                       Catch::Contains("unknown BiCGSTAB preconditioner 'incompleteCholesky'; valid names: ILUT "

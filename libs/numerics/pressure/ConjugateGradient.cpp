@@ -1,7 +1,9 @@
 #include "numerics/pressure/ConjugateGradient.hpp"
 
 #include "numerics/Parallel.hpp"
+#ifdef MPS_HAVE_HYPRE
 #include "numerics/pressure/BoomerAMG.hpp"
+#endif
 #include "numerics/pressure/TwoLevelPreconditioner.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -79,7 +81,9 @@ const Selector<Constructor::Function>& preconditioners()
         {"none", Constructor::of<DiagonalPreconditioner<true>>},
         {"diagonal", Constructor::of<DiagonalPreconditioner<false>>},
         {"incompleteCholesky", Constructor::of<IncompleteCholeskyPreconditioner>},
+#ifdef MPS_HAVE_HYPRE
         {"BoomerAMG", Constructor::of<BoomerAMGPreconditioner>},
+#endif
         {"twoLevel", Constructor::of<TwoLevelPreconditioner>},
     });
     return table;
@@ -90,6 +94,13 @@ const Selector<Constructor::Function>& preconditioners()
 std::unique_ptr<PCGPreconditioner> PCGPreconditioner::New(const Dictionary& pressure,
                                                           const PressureSolverSettings& settings)
 {
+#ifndef MPS_HAVE_HYPRE
+    if (pressure.getOrDefault<std::string>("preconditioner", "") == "BoomerAMG") {
+        throw pressure.error("preconditioner", "preconditioner BoomerAMG is hypre's, and this build has no hypre "
+                                               "(configured with -DMPS_MPI=OFF); use twoLevel, or build with "
+                                               "-DMPS_MPI=ON");
+    }
+#endif
     return preconditioners().select(pressure, "preconditioner", "twoLevel")(settings);
 }
 

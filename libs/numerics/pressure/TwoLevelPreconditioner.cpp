@@ -2,6 +2,8 @@
 
 #include "numerics/Parallel.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <utility>
 #include <vector>
@@ -71,39 +73,56 @@ void TwoLevelPreconditioner::aggregate(const SparseMatrix& A)
 bool TwoLevelPreconditioner::factoriseCoarse(const SparseMatrix& A)
 {
     // E = Z^T M Z, column by column: every entry of M = -A in the rows of aggregate a summed
-    // into the aggregate of its column (E is symmetric, so column a is row a).
+    // into the aggregate of its column (E is symmetric, so column a is row a). Each thread
+    // builds the columns of a contiguous range of aggregates, then copies them into place.
     const int count = static_cast<int>(memberStart_.size()) - 1;
     CoarseMatrix E(count, count);
-    std::vector<int> at(static_cast<std::size_t>(count), -1);  // position of aggregate b in column a
-    std::vector<std::pair<int, scalar>> column;
-    std::vector<int> outer(static_cast<std::size_t>(count) + 1, 0);
-    std::vector<int> inner;
-    std::vector<scalar> values;
-    for (int a = 0; a < count; ++a) {
-        column.clear();
-        for (int m = memberStart_[a]; m < memberStart_[a + 1]; ++m) {
-            const int i = members_[m];
-            for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
-                const int b = aggregateOf_[A.innerIndexPtr()[k]];
-                if (at[b] < 0) {
-                    at[b] = static_cast<int>(column.size());
-                    column.emplace_back(b, 0);
+    int* outer = E.outerIndexPtr();
+    outer[0] = 0;
+#pragma omp parallel if (A.rows() > parallelThreshold)
+    {
+        const int threads = omp_get_num_threads();
+        const int thread = omp_get_thread_num();
+        const int begin = static_cast<int>(static_cast<long>(count) * thread / threads);
+        const int end = static_cast<int>(static_cast<long>(count) * (thread + 1) / threads);
+        std::vector<int> at(static_cast<std::size_t>(count), -1);  // position of aggregate b in the column
+        std::vector<std::pair<int, scalar>> column;
+        std::vector<std::pair<int, scalar>> columns;  // this thread's columns, one after another
+        for (int a = begin; a < end; ++a) {
+            column.clear();
+            for (int m = memberStart_[a]; m < memberStart_[a + 1]; ++m) {
+                const int i = members_[m];
+                for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+                    const int b = aggregateOf_[A.innerIndexPtr()[k]];
+                    if (at[b] < 0) {
+                        at[b] = static_cast<int>(column.size());
+                        column.emplace_back(b, 0);
+                    }
+                    column[at[b]].second -= A.valuePtr()[k];
                 }
-                column[at[b]].second -= A.valuePtr()[k];
             }
+            std::sort(column.begin(), column.end());
+            for (const auto& entry : column) {
+                at[entry.first] = -1;
+            }
+            columns.insert(columns.end(), column.begin(), column.end());
+            outer[a + 1] = static_cast<int>(column.size());
         }
-        std::sort(column.begin(), column.end());
-        for (const auto& [b, value] : column) {
-            at[b] = -1;
-            inner.push_back(b);
-            values.push_back(value);
+#pragma omp barrier
+#pragma omp single
+        {
+            for (int a = 0; a < count; ++a) {
+                outer[a + 1] += outer[a];
+            }
+            E.resizeNonZeros(outer[count]);
         }
-        outer[a + 1] = static_cast<int>(inner.size());
+        int place = outer[begin];
+        for (const auto& [b, value] : columns) {
+            E.innerIndexPtr()[place] = b;
+            E.valuePtr()[place] = value;
+            ++place;
+        }
     }
-    E.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-    std::copy(outer.begin(), outer.end(), E.outerIndexPtr());
-    std::copy(inner.begin(), inner.end(), E.innerIndexPtr());
-    std::copy(values.begin(), values.end(), E.valuePtr());
     coarseSolver_.compute(E);
     coarseResidual_.resize(count);
     return coarseSolver_.info() == Eigen::Success;
@@ -126,7 +145,8 @@ void TwoLevelPreconditioner::apply(const DenseVector& r, DenseVector& z) const
         }
         coarseResidual_[a] = sum;
     }
-    const DenseVector coarse = coarseSolver_.solve(coarseResidual_);
+    coarseSolution_ = coarseSolver_.solve(coarseResidual_);
+    const DenseVector& coarse = coarseSolution_;
 #pragma omp parallel for schedule(static) if (n > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         z[i] = inverseDiagonal_[i] * r[i] + coarse[aggregateOf_[i]];

@@ -13,13 +13,14 @@
 //     The aggregates are grown from the matrix graph alone (greedy, breadth first, to
 //     `aggregateDepth` neighbour hops from a seed), so the preconditioner needs no
 //     positions and follows the free surface wherever it goes. E is sparse (an aggregate
-//     touches its neighbours only) and factorised by a sparse Cholesky every setUp; at
-//     the tutorial's size both cost less than a tenth of the solve.
+//     touches its neighbours only) and factorised by a sparse Cholesky every setUp. On the
+//     7200-particle dam break (one thread) the set-up is about an eighth of the solve and
+//     the coarse solves about a twelfth; both run on one thread.
 //
-//     Against hypre's BoomerAMG (pressure/BoomerAMG.hpp) on the 7200-particle dam break: a
-//     V-cycle hierarchy costs more to build every step than it saves at that size; two
-//     levels are cheap to build. For large cases (10^5 particles and more) BoomerAMG's
-//     iterations stay flat where these grow.
+//     Against hypre's BoomerAMG (pressure/BoomerAMG.hpp): both keep their iterations flat
+//     from 10^4 to 10^6 particles (38 and 15-17 on the dam break from rest), but a V-cycle
+//     hierarchy costs more to build every step than two levels do, at every size measured
+//     (docs/solver.md, "Cost").
 //
 // Usage: `preconditioner twoLevel;` with the PCG solver; `aggregateDepth` (default 2).
 
@@ -55,6 +56,7 @@ private:
     bool coarse_ = false;  // false when E could not be factorised: the diagonal alone
     Eigen::SimplicialLLT<CoarseMatrix> coarseSolver_;
     mutable DenseVector coarseResidual_;
+    mutable DenseVector coarseSolution_;
 };
 
 } // namespace mps::numerics
