@@ -255,6 +255,14 @@ TEST_CASE("the two-level preconditioner's aggregates are connected and cover eve
     // Aggregates of about the 2-hop neighbourhood: far fewer than the unknowns.
     CHECK(count * 10 < static_cast<int>(aggregateOf.size()));
 
+    // No unknowns at all (every particle on the free surface): nothing to aggregate.
+    const SparseMatrix empty(0, 0);
+    REQUIRE(p.setUp(empty));
+    DenseVector none(0);
+    DenseVector z;
+    p.apply(none, z);
+    CHECK(z.size() == 0);
+
     const Dictionary zero = Dictionary::parse("preconditioner twoLevel; aggregateDepth 0;", "pressure");
     CHECK_THROWS_WITH(PressureSolverSettings::read(zero), Catch::Contains("aggregateDepth must be at least 1"));
 }
