@@ -38,18 +38,7 @@ public:
             inverse_ = DenseVector::Ones(A.rows());
             return true;
         }
-        inverse_.resize(A.rows());
-        bool positive = true;
-#pragma omp parallel for schedule(static) reduction(&& : positive) if (A.rows() > parallelThreshold)
-        for (Index i = 0; i < A.rows(); ++i) {
-            scalar diagonal = 0;
-            for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
-                diagonal += A.innerIndexPtr()[k] == i ? -A.valuePtr()[k] : 0;
-            }
-            positive = positive && diagonal > 0;
-            inverse_[i] = 1 / diagonal;
-        }
-        return positive;
+        return invertDiagonal(A, inverse_);
     }
     void apply(const DenseVector& r, DenseVector& z) const override { z = inverse_.cwiseProduct(r); }
     const DenseVector* inverseDiagonal() const override { return &inverse_; }
@@ -90,6 +79,22 @@ const Selector<Constructor::Function>& preconditioners()
 }
 
 } // namespace
+
+bool invertDiagonal(const SparseMatrix& A, DenseVector& inverse)
+{
+    inverse.resize(A.rows());
+    bool positive = true;
+#pragma omp parallel for schedule(static) reduction(&& : positive) if (A.rows() > parallelThreshold)
+    for (Index i = 0; i < A.rows(); ++i) {
+        scalar diagonal = 0;
+        for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+            diagonal += A.innerIndexPtr()[k] == i ? -A.valuePtr()[k] : 0;
+        }
+        positive = positive && diagonal > 0;
+        inverse[i] = 1 / diagonal;
+    }
+    return positive;
+}
 
 std::unique_ptr<PCGPreconditioner> PCGPreconditioner::New(const Dictionary& pressure,
                                                           const PressureSolverSettings& settings)

@@ -40,6 +40,10 @@ public:
     static std::unique_ptr<PCGPreconditioner> New(const Dictionary& pressure, const PressureSolverSettings& settings);
 };
 
+// inverse = 1 / diag(M), M = -A: the diagonal preconditioner, and the fine level of the
+// two-level one. False when a diagonal entry of M is not positive.
+bool invertDiagonal(const SparseMatrix& A, DenseVector& inverse);
+
 // Solves A x = b from the guess in x. The iterations and the recursive residual's |r|/|b|.
 SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, DenseVector& x,
                               const PCGPreconditioner& preconditioner, scalar tolerance, int maxIter);

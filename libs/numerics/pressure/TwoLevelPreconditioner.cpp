@@ -17,19 +17,7 @@ TwoLevelPreconditioner::TwoLevelPreconditioner(const PressureSolverSettings& set
 
 bool TwoLevelPreconditioner::setUp(const SparseMatrix& A)
 {
-    const auto n = static_cast<std::ptrdiff_t>(A.rows());
-    inverseDiagonal_.resize(n);
-    bool positive = true;
-#pragma omp parallel for schedule(static) reduction(&& : positive) if (n > parallelThreshold)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        scalar diagonal = 0;
-        for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
-            diagonal += A.innerIndexPtr()[k] == i ? -A.valuePtr()[k] : 0;
-        }
-        positive = positive && diagonal > 0;
-        inverseDiagonal_[i] = 1 / diagonal;
-    }
-    if (!positive) {
+    if (!invertDiagonal(A, inverseDiagonal_)) {
         return false;
     }
     aggregate(A);
