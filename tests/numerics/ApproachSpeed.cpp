@@ -64,3 +64,19 @@ TEST_CASE("the approach of an oblique pair is its closing speed along the line o
     const std::vector<std::uint8_t> secondOnly{0, 1, 0};
     CHECK(maxApproachSpeed(list, x, wallMoves, secondOnly, radius) == 0);
 }
+
+TEST_CASE("on the threads, the fastest approach is found wherever it is", "[approachSpeed]")
+{
+    // 3600 particles at rest, above the size that runs on the threads, with one pair
+    // closing at 7 m/s placed in the first, the middle or the last rows.
+    const std::vector<Vector> x = test::squareLattice(60, 60, l0);
+    const NeighbourList list = test::bruteForceNeighbours(x, 3 * l0);
+    const auto fluid = test::allOf(x.size());
+    for (const std::size_t first : {std::size_t(0), x.size() / 2, x.size() - 2}) {
+        CAPTURE(first);
+        std::vector<Vector> u(x.size(), Vector::Zero());
+        u[first] = Vector(3.5, 0, 0);
+        u[first + 1] = Vector(-3.5, 0, 0);
+        CHECK(maxApproachSpeed(list, x, u, fluid, radius) == Approx(7.0));
+    }
+}

@@ -13,6 +13,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -212,11 +214,18 @@ TEST_CASE("the two-level preconditioner gives the direct solver's pressure in it
 
 TEST_CASE("the two-level preconditioner's aggregates are connected and cover every unknown", "[pressure][twoLevel]")
 {
-    const Column column(30, 30);
+    // 900 unknowns are aggregated on one thread, 3600 on each thread's own range.
+    const int side = GENERATE(30, 60);
+    const int threads = GENERATE(1, 2);
+    CAPTURE(side, threads);
+    const int savedThreads = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    const Column column(side, side);
     const PressureSystem system = column.assemble("dummyParticles");
     const Dictionary dict = Dictionary::parse("preconditioner twoLevel; aggregateDepth 2;", "pressure");
     TwoLevelPreconditioner p(PressureSolverSettings::read(dict));
     REQUIRE(p.setUp(system.matrix));
+    omp_set_num_threads(savedThreads);
     const std::vector<int>& aggregateOf = p.aggregates();
     REQUIRE(aggregateOf.size() == static_cast<std::size_t>(system.matrix.rows()));
     const int count = *std::max_element(aggregateOf.begin(), aggregateOf.end()) + 1;
@@ -254,7 +263,18 @@ TEST_CASE("the two-level preconditioner's aggregates are connected and cover eve
     CHECK(*std::max_element(hops.begin(), hops.end()) <= 2);
     // Aggregates of about the 2-hop neighbourhood: far fewer than the unknowns.
     CHECK(count * 10 < static_cast<int>(aggregateOf.size()));
+    // The preconditioned residual agrees with its own product r.z.
+    const DenseVector r = DenseVector::LinSpaced(A.rows(), 1, 2);
+    DenseVector z;
+    const scalar rz = p.applyAndDot(r, z);
+    CHECK(rz == Approx(r.dot(z)).epsilon(1e-12));
+    CHECK(rz > 0);
+}
 
+TEST_CASE("the two-level preconditioner sets up on no unknowns and refuses a depth below one", "[pressure][twoLevel]")
+{
+    const Dictionary dict = Dictionary::parse("preconditioner twoLevel; aggregateDepth 2;", "pressure");
+    TwoLevelPreconditioner p(PressureSolverSettings::read(dict));
     // No unknowns at all (every particle on the free surface): nothing to aggregate.
     const SparseMatrix empty(0, 0);
     REQUIRE(p.setUp(empty));

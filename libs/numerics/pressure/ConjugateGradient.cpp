@@ -96,6 +96,18 @@ bool invertDiagonal(const SparseMatrix& A, DenseVector& inverse)
     return positive;
 }
 
+scalar PCGPreconditioner::applyAndDot(const DenseVector& r, DenseVector& z) const
+{
+    apply(r, z);
+    const auto n = static_cast<Index>(r.size());
+    scalar rz = 0;
+#pragma omp parallel for schedule(static) reduction(+ : rz) if (n > parallelThreshold)
+    for (Index i = 0; i < n; ++i) {
+        rz += r[i] * z[i];
+    }
+    return rz;
+}
+
 std::unique_ptr<PCGPreconditioner> PCGPreconditioner::New(const Dictionary& pressure,
                                                           const PressureSolverSettings& settings)
 {
@@ -132,15 +144,7 @@ SolveResult conjugateGradient(const SparseMatrix& A, const DenseVector& b, Dense
     const scalar threshold = tolerance * tolerance * bb;
     // z = P^-1 r and r.z: at the start, and in every iteration for a preconditioner that is
     // not a diagonal (the loops fuse a diagonal).
-    const auto precondition = [&] {
-        preconditioner.apply(r, z);
-        scalar rz = 0;
-#pragma omp parallel for schedule(static) reduction(+ : rz) if (parallel)
-        for (Index i = 0; i < n; ++i) {
-            rz += r[i] * z[i];
-        }
-        return rz;
-    };
+    const auto precondition = [&] { return preconditioner.applyAndDot(r, z); };
 
     // The search direction's product comes from the recurrence M p = M z + beta M p_old, so
     // that the matrix product (of z), the new direction and p.Mp share one loop: two loops,

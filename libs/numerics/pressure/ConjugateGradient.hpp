@@ -30,6 +30,8 @@ public:
     // Builds P from A (the pressure matrix itself, not M). False when it cannot.
     virtual bool setUp(const SparseMatrix& A) = 0;
     virtual void apply(const DenseVector& r, DenseVector& z) const = 0;
+    // z = P^-1 r, and returns r.z; a preconditioner may fuse the product into its last loop.
+    virtual scalar applyAndDot(const DenseVector& r, DenseVector& z) const;
     // The inverse of P when P is a diagonal: then conjugateGradient fuses it into its
     // loops after the first apply().
     virtual const DenseVector* inverseDiagonal() const { return nullptr; }

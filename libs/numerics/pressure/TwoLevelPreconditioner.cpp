@@ -27,34 +27,73 @@ bool TwoLevelPreconditioner::setUp(const SparseMatrix& A)
 
 void TwoLevelPreconditioner::aggregate(const SparseMatrix& A)
 {
+    // Each thread aggregates the unknowns of its own contiguous range, growing no aggregate
+    // across the range's ends, so that the aggregation is not a serial part of every step.
+    // With one thread it is the plain greedy aggregation of all unknowns.
     const auto n = static_cast<int>(A.rows());
     aggregateOf_.assign(static_cast<std::size_t>(n), -1);
-    members_.clear();
-    memberStart_.assign(1, 0);
-    for (int seed = 0; seed < n; ++seed) {
-        if (aggregateOf_[seed] >= 0) {
-            continue;
-        }
-        const int a = static_cast<int>(memberStart_.size()) - 1;
-        aggregateOf_[seed] = a;
-        // Breadth first: the members of one hop follow those of the hop before.
-        std::size_t hopBegin = members_.size();
-        members_.push_back(seed);
-        for (int hop = 0; hop < depth_; ++hop) {
-            const std::size_t hopEnd = members_.size();
-            for (std::size_t m = hopBegin; m < hopEnd; ++m) {
-                const int i = members_[m];
-                for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
-                    const int j = A.innerIndexPtr()[k];
-                    if (aggregateOf_[j] < 0) {
-                        aggregateOf_[j] = a;
-                        members_.push_back(j);
+    const int maxThreads = A.rows() > parallelThreshold ? omp_get_max_threads() : 1;
+    std::vector<std::vector<int>> threadMembers(static_cast<std::size_t>(maxThreads));
+    std::vector<std::vector<int>> threadStarts(static_cast<std::size_t>(maxThreads));
+#pragma omp parallel num_threads(maxThreads)
+    {
+        const int threads = omp_get_num_threads();
+        const int thread = omp_get_thread_num();
+        const int begin = static_cast<int>(static_cast<long>(n) * thread / threads);
+        const int end = static_cast<int>(static_cast<long>(n) * (thread + 1) / threads);
+        std::vector<int>& members = threadMembers[static_cast<std::size_t>(thread)];
+        std::vector<int>& starts = threadStarts[static_cast<std::size_t>(thread)];
+        starts.assign(1, 0);
+        for (int seed = begin; seed < end; ++seed) {
+            if (aggregateOf_[seed] >= 0) {
+                continue;
+            }
+            const int a = static_cast<int>(starts.size()) - 1;  // numbered within the thread
+            aggregateOf_[seed] = a;
+            // Breadth first: the members of one hop follow those of the hop before.
+            std::size_t hopBegin = members.size();
+            members.push_back(seed);
+            for (int hop = 0; hop < depth_; ++hop) {
+                const std::size_t hopEnd = members.size();
+                for (std::size_t m = hopBegin; m < hopEnd; ++m) {
+                    const int i = members[m];
+                    for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+                        const int j = A.innerIndexPtr()[k];
+                        if (j >= begin && j < end && aggregateOf_[j] < 0) {
+                            aggregateOf_[j] = a;
+                            members.push_back(j);
+                        }
                     }
                 }
+                hopBegin = hopEnd;
             }
-            hopBegin = hopEnd;
+            starts.push_back(static_cast<int>(members.size()));
         }
-        memberStart_.push_back(static_cast<int>(members_.size()));
+#pragma omp barrier
+        // Thread t's aggregates and members follow those of the threads before it.
+        int firstAggregate = 0;
+        int firstMember = 0;
+        for (int t = 0; t < thread; ++t) {
+            firstAggregate += static_cast<int>(threadStarts[static_cast<std::size_t>(t)].size()) - 1;
+            firstMember += static_cast<int>(threadMembers[static_cast<std::size_t>(t)].size());
+        }
+#pragma omp single
+        {
+            int aggregates = 0;
+            for (int t = 0; t < threads; ++t) {
+                aggregates += static_cast<int>(threadStarts[static_cast<std::size_t>(t)].size()) - 1;
+            }
+            members_.resize(static_cast<std::size_t>(n));
+            memberStart_.resize(static_cast<std::size_t>(aggregates) + 1);
+            memberStart_[static_cast<std::size_t>(aggregates)] = n;
+        }
+        for (int i = begin; i < end; ++i) {
+            aggregateOf_[i] += firstAggregate;
+        }
+        std::copy(members.begin(), members.end(), members_.begin() + firstMember);
+        for (std::size_t a = 0; a + 1 < starts.size(); ++a) {
+            memberStart_[static_cast<std::size_t>(firstAggregate) + a] = firstMember + starts[a];
+        }
     }
 }
 
@@ -118,14 +157,25 @@ bool TwoLevelPreconditioner::factoriseCoarse(const SparseMatrix& A)
 
 void TwoLevelPreconditioner::apply(const DenseVector& r, DenseVector& z) const
 {
+    applyAndDot(r, z);
+}
+
+scalar TwoLevelPreconditioner::applyAndDot(const DenseVector& r, DenseVector& z) const
+{
     const auto n = static_cast<std::ptrdiff_t>(r.size());
+    const bool parallel = n > parallelThreshold;
     z.resize(n);
+    scalar rz = 0;
     if (!coarse_) {
-        z = inverseDiagonal_.cwiseProduct(r);
-        return;
+#pragma omp parallel for schedule(static) reduction(+ : rz) if (parallel)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            z[i] = inverseDiagonal_[i] * r[i];
+            rz += r[i] * z[i];
+        }
+        return rz;
     }
     const auto count = static_cast<std::ptrdiff_t>(memberStart_.size()) - 1;
-#pragma omp parallel for schedule(static) if (n > parallelThreshold)
+#pragma omp parallel for schedule(static) if (parallel)
     for (std::ptrdiff_t a = 0; a < count; ++a) {
         scalar sum = 0;
         for (int m = memberStart_[a]; m < memberStart_[a + 1]; ++m) {
@@ -135,10 +185,12 @@ void TwoLevelPreconditioner::apply(const DenseVector& r, DenseVector& z) const
     }
     coarseSolution_ = coarseSolver_.solve(coarseResidual_);
     const DenseVector& coarse = coarseSolution_;
-#pragma omp parallel for schedule(static) if (n > parallelThreshold)
+#pragma omp parallel for schedule(static) reduction(+ : rz) if (parallel)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         z[i] = inverseDiagonal_[i] * r[i] + coarse[aggregateOf_[i]];
+        rz += r[i] * z[i];
     }
+    return rz;
 }
 
 } // namespace mps::numerics

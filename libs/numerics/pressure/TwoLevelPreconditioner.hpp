@@ -12,10 +12,12 @@
 //
 //     The aggregates are grown from the matrix graph alone (greedy, breadth first, to
 //     `aggregateDepth` neighbour hops from a seed), so the preconditioner needs no
-//     positions and follows the free surface wherever it goes. E is sparse (an aggregate
-//     touches its neighbours only) and factorised by a sparse Cholesky every setUp. On the
-//     7200-particle dam break (one thread) the set-up is about an eighth of the solve and
-//     the coarse solves about a twelfth; both run on one thread.
+//     positions and follows the free surface wherever it goes. Each thread aggregates its own
+//     range of unknowns, so the aggregates depend on the thread count (as the reductions'
+//     rounding does). E is sparse (an aggregate touches its neighbours only) and factorised
+//     by a sparse Cholesky every setUp. On the 7200-particle dam break (one thread) the
+//     ordering and factorisation of E and the coarse solves, the parts that run on one
+//     thread, are about a sixth of the solve.
 //
 //     Against hypre's BoomerAMG (pressure/BoomerAMG.hpp): both keep their iterations flat
 //     from 10^4 to 10^6 particles (38 and 15-17 on the dam break from rest), but a V-cycle
@@ -38,6 +40,7 @@ public:
 
     bool setUp(const SparseMatrix& A) override;
     void apply(const DenseVector& r, DenseVector& z) const override;
+    scalar applyAndDot(const DenseVector& r, DenseVector& z) const override;
 
     // The aggregate of each unknown after setUp (for tests).
     const std::vector<int>& aggregates() const { return aggregateOf_; }

@@ -1,5 +1,7 @@
 #include "numerics/solver/ApproachSpeed.hpp"
 
+#include "numerics/Parallel.hpp"
+
 #include <algorithm>
 
 namespace mps::numerics {
@@ -7,8 +9,10 @@ namespace mps::numerics {
 scalar maxApproachSpeed(const NeighbourList& list, std::span<const Vector> positions,
                         std::span<const Vector> velocities, std::span<const std::uint8_t> fluidMask, scalar radius)
 {
+    const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     scalar fastest = 0;
-    for (std::size_t i = 0; i < list.particleCount(); ++i) {
+#pragma omp parallel for schedule(static) reduction(max : fastest) if (count > parallelThreshold)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (!fluidMask[i]) {
             continue;
         }
