@@ -118,8 +118,11 @@ inline void prefixSum(std::vector<std::size_t>& offsets)
 // and only the closer ones advance it (a third to two thirds of the tests fail, in no
 // predictable order, so a branch would mispredict often). KeepR2: the squared distances
 // are kept beside them.
+// One per thread, each on cache lines of its own: with two buffers on one line, one
+// thread's size update every row evicted the other's vector pointers, and the refinement of
+// the damBreak tutorial took as long on two threads as on one.
 template <bool KeepR2>
-struct PartnerBuffer {
+struct alignas(64) PartnerBuffer {
     std::vector<std::uint32_t> partners;
     std::vector<scalar> r2;
     std::size_t size = 0;

@@ -19,7 +19,9 @@ DenseVector PressureSystem::gather(std::span<const scalar> p) const
 
 void PressureSystem::scatter(const DenseVector& x, std::span<scalar> p) const
 {
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto count = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
         if (unknownOf[i] >= 0) {
             p[i] = x[unknownOf[i]];
         } else if (partnerOf[i] >= 0) {
@@ -133,20 +135,19 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
         }
     }
 
-    // The rows packed into compressed storage.
+    // The rows packed into compressed storage, the copies on the threads.
     SparseMatrix& A = system.matrix;
     A = SparseMatrix(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
-    int total = 0;
-    for (std::size_t row = 0; row < rows; ++row) {
-        total += used[row];
-    }
-    A.resizeNonZeros(total);
     int* outer = A.outerIndexPtr();
     outer[0] = 0;
     for (std::size_t row = 0; row < rows; ++row) {
+        outer[row + 1] = outer[row] + used[row];
+    }
+    A.resizeNonZeros(outer[rows]);
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
+    for (std::ptrdiff_t row = 0; row < static_cast<std::ptrdiff_t>(rows); ++row) {
         std::copy_n(columns.begin() + rowStart[row], used[row], A.innerIndexPtr() + outer[row]);
         std::copy_n(values.begin() + rowStart[row], used[row], A.valuePtr() + outer[row]);
-        outer[row + 1] = outer[row] + used[row];
     }
 }
 

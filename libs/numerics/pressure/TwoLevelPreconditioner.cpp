@@ -33,16 +33,20 @@ void TwoLevelPreconditioner::aggregate(const SparseMatrix& A)
     const auto n = static_cast<int>(A.rows());
     aggregateOf_.assign(static_cast<std::size_t>(n), -1);
     const int maxThreads = A.rows() > parallelThreshold ? omp_get_max_threads() : 1;
-    std::vector<std::vector<int>> threadMembers(static_cast<std::size_t>(maxThreads));
-    std::vector<std::vector<int>> threadStarts(static_cast<std::size_t>(maxThreads));
+    // Each thread's lists on cache lines of their own (see PartnerBuffer).
+    struct alignas(64) ThreadAggregates {
+        std::vector<int> members;
+        std::vector<int> starts;
+    };
+    std::vector<ThreadAggregates> threadAggregates(static_cast<std::size_t>(maxThreads));
 #pragma omp parallel num_threads(maxThreads)
     {
         const int threads = omp_get_num_threads();
         const int thread = omp_get_thread_num();
         const int begin = static_cast<int>(static_cast<long>(n) * thread / threads);
         const int end = static_cast<int>(static_cast<long>(n) * (thread + 1) / threads);
-        std::vector<int>& members = threadMembers[static_cast<std::size_t>(thread)];
-        std::vector<int>& starts = threadStarts[static_cast<std::size_t>(thread)];
+        std::vector<int>& members = threadAggregates[static_cast<std::size_t>(thread)].members;
+        std::vector<int>& starts = threadAggregates[static_cast<std::size_t>(thread)].starts;
         starts.assign(1, 0);
         for (int seed = begin; seed < end; ++seed) {
             if (aggregateOf_[seed] >= 0) {
@@ -74,14 +78,14 @@ void TwoLevelPreconditioner::aggregate(const SparseMatrix& A)
         int firstAggregate = 0;
         int firstMember = 0;
         for (int t = 0; t < thread; ++t) {
-            firstAggregate += static_cast<int>(threadStarts[static_cast<std::size_t>(t)].size()) - 1;
-            firstMember += static_cast<int>(threadMembers[static_cast<std::size_t>(t)].size());
+            firstAggregate += static_cast<int>(threadAggregates[static_cast<std::size_t>(t)].starts.size()) - 1;
+            firstMember += static_cast<int>(threadAggregates[static_cast<std::size_t>(t)].members.size());
         }
 #pragma omp single
         {
             int aggregates = 0;
             for (int t = 0; t < threads; ++t) {
-                aggregates += static_cast<int>(threadStarts[static_cast<std::size_t>(t)].size()) - 1;
+                aggregates += static_cast<int>(threadAggregates[static_cast<std::size_t>(t)].starts.size()) - 1;
             }
             members_.resize(static_cast<std::size_t>(n));
             memberStart_.resize(static_cast<std::size_t>(aggregates) + 1);
