@@ -69,7 +69,9 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
     const scalar compressibilityTerm = in.rho * in.compressibility / (in.deltaT * in.deltaT);
 
     // Pass 1: at most this many entries per row (walls sharing a partner merge in pass 2).
-    std::vector<int> rowStart(rows + 1, 0);
+    std::vector<int>& rowStart = system.scratch.rowStart;
+    rowStart.resize(rows + 1);
+    rowStart[0] = 0;
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
     for (std::ptrdiff_t row = 0; row < static_cast<std::ptrdiff_t>(rows); ++row) {
         const std::size_t i = system.particleOf[row];
@@ -83,9 +85,12 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
     for (std::size_t row = 0; row < rows; ++row) {
         rowStart[row + 1] += rowStart[row];
     }
-    std::vector<int> columns(static_cast<std::size_t>(rowStart[rows]));
-    std::vector<scalar> values(columns.size());
-    std::vector<int> used(rows);
+    std::vector<int>& columns = system.scratch.columns;
+    std::vector<scalar>& values = system.scratch.values;
+    std::vector<int>& used = system.scratch.used;
+    columns.resize(static_cast<std::size_t>(rowStart[rows]));
+    values.resize(columns.size());
+    used.resize(rows);
     system.source.resize(static_cast<Eigen::Index>(rows));
 
     // Pass 2: each row sorted by column, entries of one column summed.
@@ -137,7 +142,7 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
 
     // The rows packed into compressed storage, the copies on the threads.
     SparseMatrix& A = system.matrix;
-    A = SparseMatrix(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));
+    A.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));  // keeps its storage
     int* outer = A.outerIndexPtr();
     outer[0] = 0;
     for (std::size_t row = 0; row < rows; ++row) {

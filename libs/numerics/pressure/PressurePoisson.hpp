@@ -47,6 +47,14 @@ struct PressureSystem {
     std::vector<std::uint32_t> particleOf; // per row: the particle
     std::vector<std::int64_t> partnerOf;   // per particle: a Neumann wall's partner, or -1
     std::vector<scalar> wallJump;          // per particle: c_w of p_w = p_f + c_w
+    // The assembly's rows before they are packed into the matrix, kept from step to step so
+    // that no step allocates and zero-fills them again.
+    struct Scratch {
+        std::vector<int> rowStart;
+        std::vector<int> used;
+        std::vector<int> columns;
+        std::vector<scalar> values;
+    } scratch;
 
     std::size_t size() const { return particleOf.size(); }
     // True where the pressure comes from the solve: an unknown or a Neumann wall of one.
