@@ -145,7 +145,10 @@ TEST_CASE("restart with the defaults, the paper's set, a moving frame and both w
     }
     SECTION("the tank floating (falling with its water, tipped by it): its state continues from uniform/time")
     {
-        files.text["constant/mpsModels"] = "models (gravity rigidBodies shifting collision);\n"
+        // With viscosity, so that the water's viscous force on the walls (a particle field)
+        // is part of the restart too.
+        files.text["constant/physicalProperties"] = "rho 1000;\nnu 1e-3;\n";
+        files.text["constant/mpsModels"] = "models (gravity rigidBodies laminarViscosity shifting collision);\n"
                                            "rigidBodiesCoeffs { tank { shapes (tank); motion floating; "
                                            "density 3000; centreOfMass (0.09 0.05 0); } }\n";
         checkRestart("floating", files, initial, spec.l0);

@@ -7,8 +7,9 @@
 //       force (x y z)  moment (x y z)
 //     centre: a floating body's centre of mass, or a prescribed motion's origin moved with
 //     it; rotation: the rotation vector from the reference configuration, axis times angle
-//     in degrees (in 2D (0 0 angle)); force and moment: the fluid's pressure on the body
-//     (N, N m; per metre of span in 2D) about that centre, at the step's pressure solve.
+//     in degrees (in 2D (0 0 angle)); force and moment: the fluid's pressure on the body,
+//     plus its viscous stress when laminarViscosity runs (N, N m; per metre of span in 2D)
+//     about that centre, at the step's pressure solve.
 //     Every row is flushed.
 //
 // Usage (system/controlDict)

@@ -222,6 +222,26 @@ void RigidBodies::pressureForce(const Body& body, const Vector& centre, const Ei
     }
 }
 
+void RigidBodies::addViscousForce(const Body& body, const Vector& centre, const StepContext& context,
+                                  Vector& force, Vector& moment) const
+{
+    const ParticleFields& particles = context.particles;
+    if (!particles.has(viscousForceField)) {
+        return;  // no laminarViscosity
+    }
+    const auto& viscous = particles.get<Vector>(viscousForceField);
+    const auto& types = particles.type();
+    const auto& shapes = particles.get<label>(shapeField);
+    const auto& x = particles.position();
+    const int self = static_cast<int>(&body - bodies_.data());
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (bodyOf(types[i], shapes[i]) == self) {
+            force += viscous[i];
+            moment += (x[i] - centre).cross(viscous[i]);
+        }
+    }
+}
+
 void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::span<const Vector> wallAcceleration)
 {
     ParticleFields& particles = context.particles;
@@ -233,11 +253,13 @@ void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::sp
             const RigidBodyState at = body.floating->predicted(context.deltaT);
             pressureForce(body, at.centre, at.orientation.toRotationMatrix(), context, bodyForce, wallAcceleration,
                           body.force, body.moment);
+            addViscousForce(body, at.centre, context, body.force, body.moment);
             body.floating->advance(body.force, body.moment, bodyForce, context.rho, context.deltaT);
         } else {
             const RigidMotionState at = body.motion->at(context.time + context.deltaT);
             pressureForce(body, at.origin + at.displacement, at.rotation, context, bodyForce, wallAcceleration,
                           body.force, body.moment);
+            addViscousForce(body, at.origin + at.displacement, context, body.force, body.moment);
         }
     }
     if (!floating) {

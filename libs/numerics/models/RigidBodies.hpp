@@ -11,7 +11,8 @@
 //     density, div u* and the Neumann condition's relative velocity); the acceleration of
 //     each wall particle enters the Neumann wall pressure (the paper's Eq. 4 term), the
 //     velocity the viscous term and the collisions. After the correction a floating body
-//     takes the pressure's force and moves to the end of the step. The force of every body
+//     takes the fluid's force (its pressure, and with laminarViscosity the viscous term's
+//     reaction on the body's wall particles) and moves to the end of the step. The force of every body
 //     is kept for output (functionObjects/RigidBodyStateOutput.hpp); the pressure on a moving
 //     wall's faces as on a floating body's (FloatingBody.hpp).
 //
@@ -67,11 +68,16 @@ public:
         std::optional<FloatingBody> floating;
         // The lattice cells of its particles (reference configuration), for its surface.
         std::unordered_set<std::int64_t> cells;
-        // The fluid's pressure force and moment (about the centre) of the last step.
+        // The fluid's force and moment (about the centre) of the last step: pressure, and
+        // viscous stress when laminarViscosity runs.
         Vector force = Vector::Zero();
         Vector moment = Vector::Zero();
     };
     const std::vector<Body>& bodies() const { return bodies_; }
+
+    // The viscous force of the fluid on each wall particle, when laminarViscosity runs
+    // (LaminarViscosity.hpp): the bodies add it to the pressure's force.
+    static inline const std::string viscousForceField = "wallViscousForce";
     // Where body b is at `time` (at the end of the last step for a floating body): the
     // centre (of mass, or the prescribed motion's origin moved), the rotation vector from
     // the reference configuration (rad), the velocity of that centre and the angular velocity.
@@ -104,6 +110,9 @@ private:
     void pressureForce(const Body& body, const Vector& centre, const Eigen::Matrix3d& rotation,
                        const StepContext& context, const Vector& bodyForce,
                        std::span<const Vector> wallAcceleration, Vector& force, Vector& moment) const;
+    // Adds the viscous force of the fluid on the body's wall particles, and its moment.
+    void addViscousForce(const Body& body, const Vector& centre, const StepContext& context, Vector& force,
+                         Vector& moment) const;
 
     CaseLattice lattice_;
     std::vector<Body> bodies_;
