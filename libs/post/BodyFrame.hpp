@@ -4,8 +4,12 @@
 //     `frame` keyword of a probes or waveGauges entry): the locations are given where they
 //     are in the body's reference configuration (as generated) and follow its motion, as a
 //     sensor on a moving tank's wall or a gauge in it does. Without `frame` they stay put.
-//     The bodies' motion is known inside mpsSolve only: over written time folders
-//     (mpsProbes) a framed sampler is an error.
+//
+//     Inside mpsSolve the model says where the body is. Over written time folders
+//     (mpsProbes) the body's motion is recovered from its own particles: mpsSolve writes
+//     each particle's reference position `position0`, and the rotation and translation that
+//     take the body's reference particles onto their written positions (a least-squares
+//     fit, exact for a rigid body) take the locations along.
 //
 // Usage (system/controlDict, functions)
 //     gauges { type waveGauges; locations ((0.02 0 0) (0.59 0 0)); frame tank; }
@@ -32,8 +36,13 @@ public:
     std::vector<Vector> place(const std::vector<Vector>& reference, const numerics::ParticleState& state) const;
 
 private:
+    // Over time folders: the rigid motion of the body's particles from position0 to position.
+    std::vector<Vector> placeByParticles(const std::vector<Vector>& reference, const ParticleFields& particles) const;
+
     std::optional<std::string> body_;
-    std::optional<Error> outsideSolver_;  // at the entry's line, thrown over time folders
+    int dimension_ = 2;
+    std::vector<label> shapes_;  // the body's shape indices (the particles' `shape`)
+    std::optional<Error> noReference_;  // at the entry's line, for a time folder without the fields
 };
 
 } // namespace mps::post

@@ -154,6 +154,38 @@ class Tutorials(unittest.TestCase):
             self.assertLess(difference, 0.15, "period from %g s" % start)
             self.assertAlmostEqual(largest_walls / largest_frame, 1.0, delta=0.05)
 
+    def test_sloshing_moving_tank_sensors_over_time_folders(self):
+        # mpsProbes over the written time folders samples the sensors that move with the
+        # tank where mpsSolve had them at those times (the tank's motion recovered from its
+        # particles): the same wall pressures and elevations to round-off.
+        walls = variants.run("sloshingMovingTank", l0=0.01, end_time=4.0)
+        renamed = os.path.join(tempfile.mkdtemp(dir=self.scratch), "overTimeFolders")
+        with open(os.path.join(walls, "system", "controlDict")) as stream:
+            text = stream.read()
+        functions = text[text.index("functions"):]
+        functions = functions.replace("    pressure\n", "    pressureAfter\n").replace("    gauges\n", "    gaugesAfter\n")
+        with open(renamed, "w") as stream:
+            stream.write(functions)
+        caseRunner.run_tool(walls, "mpsProbes", "-dict", renamed, "-noZero")
+        for during, after, field, scale in (("pressure", "pressureAfter", "p", 1000 * 9.81 * 0.12),
+                                            ("gauges", "gaugesAfter", "height", 0.12)):
+            t_during, values_during = readers.sampler_series(walls, during, field)
+            t_after, values_after = readers.sampler_series(walls, after, field)
+            self.assertEqual(len(t_after), 80)   # a time folder every 0.05 s
+            # The pressure is sampled every step, the gauges every fifth: the times both have.
+            at = {round(t, 9): k for k, t in enumerate(t_during)}
+            common = [k for k, t in enumerate(t_after) if round(t, 9) in at]
+            self.assertGreaterEqual(len(common), 80 if during == "pressure" else 10)
+            for k in common:
+                t = t_after[k]
+                for sensor, series in enumerate(values_after):
+                    value, expected = series[k], values_during[sensor][at[round(t, 9)]]
+                    message = "%s %d at %g" % (during, sensor, t)
+                    if math.isnan(expected):   # a dry sensor: dry in both
+                        self.assertTrue(math.isnan(value), message)
+                    else:
+                        self.assertAlmostEqual(value, expected, delta=1e-6 * scale, msg=message)
+
     def test_wave_maker_makes_the_theory_s_wave(self):
         # At l0 = 0.02 (12 particles over the depth) in a 3 m flume, the piston three
         # particles thick: the wave at 0.5 m, between the wave train's arrival and the far
