@@ -1,8 +1,9 @@
 // Floating bodies (the rigidBodies model's `motion floating`): a box held fixed under water
 // feels Archimedes' buoyancy (in 2D and 3D), and about a centre of mass off its centroid
-// the moment of it; a box of half the water's density placed at the draft of its weight stays there.
-// Cases made by mpsGenerate: still water 0.2 m deep at l0 = 0.01 m in a tank 1 m wide, the
-// default method (as tutorials/floatingBox).
+// the moment of it; a box of half the water's density placed at the draft of its weight stays there,
+// in 2D and free in all six degrees of freedom in 3D. Cases made by mpsGenerate: still water
+// 0.2 m deep at l0 = 0.01 m in a tank 1 m wide (as tutorials/floatingBox), and at l0 = 0.02 m in
+// 3D, with the default method.
 
 #include "TankCase.hpp"
 #include "../RigidBodyStateFile.hpp"
@@ -158,4 +159,39 @@ TEST_CASE("a box of half the water's density at the draft of its weight stays th
     CHECK(roll < 1);
     // The water carries its weight.
     CHECK(std::abs(meanAfter(rows, 14, 0.2) / (500 * g * 0.1 * 0.05) - 1) < 0.02);
+}
+
+TEST_CASE("in 3D, a box of half the water's density at the draft of its weight stays there, upright",
+          "[solver][rigidBodies][floating][3D]")
+{
+    // Six degrees of freedom: a box 0.08 x 0.06 x 0.08 m (4 x 3 x 4 cells at l0 = 0.02 m) at
+    // density 500 in a tank 0.32 x 0.32 m with 0.2 m of water; p = 0 at the surface
+    // particles' centres, y = 0.19 m, l0/2 below the water box's top, so the draft of 0.03 m
+    // puts its bottom at y = 0.16 m and its centre at 0.19 m.
+    const auto root = test::scratchCase("floatingBox3D");
+    const std::string geometry =
+        "l0 0.02;\ndimension 3;\nshapes\n{\n"
+        "tank { type tank; role wall; min (0 0 0); max (0.32 0.3 0.32); layers 3; top open; }\n"
+        "box { type box; role wall; min (0.12 0.16 0.12); max (0.2 0.22 0.2); }\n"
+        "water { type box; role fluid; min (0 0 0); max (0.32 0.2 0.32); }\n}\n";
+    const auto run = runBox(root, geometry, "motion floating; density 500;", 0.4);
+    INFO(run.tail());
+    REQUIRE(run.exitCode == 0);
+    const auto rows = stateRows(root);
+    scalar lowest = 1, highest = 0, fastest = 0, turned = 0;
+    for (const auto& row : rows) {
+        lowest = std::min(lowest, row[2]);
+        highest = std::max(highest, row[2]);
+        fastest = std::max(fastest, std::sqrt(row[7] * row[7] + row[8] * row[8] + row[9] * row[9]));
+        turned = std::max(turned, std::sqrt(row[4] * row[4] + row[5] * row[5] + row[6] * row[6]));
+    }
+    CAPTURE(lowest, highest, fastest, turned);
+    // As in 2D: for 0.4 s the centre within 2 % of the draft of 0.19 m, the box at rest as
+    // still water is (2 % of sqrt(g h)), upright within a degree.
+    CHECK(lowest > 0.19 - 0.02 * 0.03);
+    CHECK(highest < 0.19 + 0.02 * 0.03);
+    CHECK(fastest < 0.02 * std::sqrt(g * 0.06));
+    CHECK(turned < 1);
+    // The water carries its weight.
+    CHECK(std::abs(meanAfter(rows, 14, 0.2) / (500 * g * 0.08 * 0.06 * 0.08) - 1) < 0.02);
 }
