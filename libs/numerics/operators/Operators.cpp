@@ -84,36 +84,40 @@ void gradientIn(const NeighbourList& list, const KernelConstants& kernel, const 
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
     const scalar factor = kernel.dimension / kernel.n0Gradient;
-#pragma omp parallel for schedule(static) if (count > parallelThreshold)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
-        result[i].setZero();
-        if (!targetMask[i]) {
-            continue;
-        }
-        // The reference min(phi_i, min_j (phi_j + s r_ij)): with s = 0 the neighbourhood's
-        // minimum; with the hydrostatic slope s no neighbour of a field at rest is low enough
-        // to count, and the gradient is the standard one.
-        scalar reference = phi[i];
-        if (form.scheme != GradientScheme::standard) {
-            const scalar slope = form.scheme == GradientScheme::hydrostaticMinimumPressure ? form.hydrostaticSlope : 0;
-            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-                const auto j = list.indices[k];
-                if (list.distances[k] < re && minimumMask[j]) {
-                    reference = std::min(reference, phi[j] + slope * list.distances[k]);
+#pragma omp parallel if (count > parallelThreshold)
+    {
+        const auto [begin, end] = balancedRange(count, targetMask);
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            result[i].setZero();
+            if (!targetMask[i]) {
+                continue;
+            }
+            // The reference min(phi_i, min_j (phi_j + s r_ij)): with s = 0 the neighbourhood's
+            // minimum; with the hydrostatic slope s no neighbour of a field at rest is low enough
+            // to count, and the gradient is the standard one.
+            scalar reference = phi[i];
+            if (form.scheme != GradientScheme::standard) {
+                const scalar slope =
+                    form.scheme == GradientScheme::hydrostaticMinimumPressure ? form.hydrostaticSlope : 0;
+                for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                    const auto j = list.indices[k];
+                    if (list.distances[k] < re && minimumMask[j]) {
+                        reference = std::min(reference, phi[j] + slope * list.distances[k]);
+                    }
                 }
             }
+            Offset<Dim> sum = Offset<Dim>::Zero();
+            Matrix<Dim> moment;
+            visitGradientPairs<Dim>(list, static_cast<std::size_t>(i), re, neighbourMask, positions,
+                                    form.correctiveMatrix, moment,
+                                    [&](std::uint32_t j, scalar weight, const Offset<Dim>& rij) {
+                                        sum += ((phi[j] - reference) * weight) * rij;
+                                    });
+            Matrix<Dim> inverse;
+            result[i].template head<Dim>() =
+                form.correctiveMatrix && invertMoment<Dim>(moment, inverse) ? Offset<Dim>(inverse * sum)
+                                                                             : Offset<Dim>(factor * sum);
         }
-        Offset<Dim> sum = Offset<Dim>::Zero();
-        Matrix<Dim> moment;
-        visitGradientPairs<Dim>(list, static_cast<std::size_t>(i), re, neighbourMask, positions,
-                                form.correctiveMatrix, moment,
-                                [&](std::uint32_t j, scalar weight, const Offset<Dim>& rij) {
-                                    sum += ((phi[j] - reference) * weight) * rij;
-                                });
-        Matrix<Dim> inverse;
-        result[i].template head<Dim>() =
-            form.correctiveMatrix && invertMoment<Dim>(moment, inverse) ? Offset<Dim>(inverse * sum)
-                                                                         : Offset<Dim>(factor * sum);
     }
 }
 
@@ -125,24 +129,27 @@ void divergenceIn(const NeighbourList& list, const KernelConstants& kernel, bool
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     const scalar re = kernel.reGradient;
     const scalar factor = kernel.dimension / kernel.n0Gradient;
-#pragma omp parallel for schedule(static) if (count > parallelThreshold)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
-        if (!targetMask[i]) {
-            result[i] = 0;
-            continue;
+#pragma omp parallel if (count > parallelThreshold)
+    {
+        const auto [begin, end] = balancedRange(count, targetMask);
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            if (!targetMask[i]) {
+                result[i] = 0;
+                continue;
+            }
+            // sum_j w/r^2 (u_j - u_i)(r_j - r_i)^T: its trace is the plain divergence sum.
+            Matrix<Dim> velocityMoment = Matrix<Dim>::Zero();
+            Matrix<Dim> moment;
+            const Offset<Dim> ui = u[i].template head<Dim>();
+            visitGradientPairs<Dim>(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix,
+                                    moment, [&](std::uint32_t j, scalar weight, const Offset<Dim>& rij) {
+                                        velocityMoment.noalias() +=
+                                            (weight * (u[j].template head<Dim>() - ui)) * rij.transpose();
+                                    });
+            Matrix<Dim> inverse;
+            result[i] = correctiveMatrix && invertMoment<Dim>(moment, inverse) ? (velocityMoment * inverse).trace()
+                                                                                 : factor * velocityMoment.trace();
         }
-        // sum_j w/r^2 (u_j - u_i)(r_j - r_i)^T: its trace is the plain divergence sum.
-        Matrix<Dim> velocityMoment = Matrix<Dim>::Zero();
-        Matrix<Dim> moment;
-        const Offset<Dim> ui = u[i].template head<Dim>();
-        visitGradientPairs<Dim>(list, static_cast<std::size_t>(i), re, neighbourMask, positions, correctiveMatrix,
-                                moment, [&](std::uint32_t j, scalar weight, const Offset<Dim>& rij) {
-                                    velocityMoment.noalias() +=
-                                        (weight * (u[j].template head<Dim>() - ui)) * rij.transpose();
-                                });
-        Matrix<Dim> inverse;
-        result[i] = correctiveMatrix && invertMoment<Dim>(moment, inverse) ? (velocityMoment * inverse).trace()
-                                                                             : factor * velocityMoment.trace();
     }
 }
 
