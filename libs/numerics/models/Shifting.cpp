@@ -48,61 +48,68 @@ void Shifting::shift(StepContext& context)
     if (velocity_ == ShiftVelocity::approach) {
         wallNormals(list, x, types, context.kernel.l0, normals_);
     }
-#pragma omp parallel for schedule(static) if (count > parallelThreshold)
+    fluid_.resize(types.size());
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        if (types[i] != fluid) {
-            continue;
-        }
-        Vector dr = Vector::Zero();
-        Vector du = Vector::Zero();
-        Vector wallStop = Vector::Zero();  // the largest approach across a wall surface within r0
-        scalar wallStopSpeed = 0;
-        for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-            const auto j = list.indices[k];
-            if (types[j] == dummy) {
+        fluid_[i] = types[i] == fluid;
+    }
+#pragma omp parallel if (count > parallelThreshold)
+    {
+        const auto [begin, end] = balancedRange(count, fluid_);
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            if (!fluid_[i]) {
                 continue;
             }
-            const Vector away = x[i] - x[j];
-            const scalar r = away.norm();
-            if (!(r > 0 && r <= r0_)) {
-                continue;
-            }
-            dr += (0.5 * (r0_ - r) / r) * away;
-            if (velocity_ != ShiftVelocity::approach) {
-                continue;
-            }
-            const scalar limit = (r0_ - r) / dt;
-            if (types[j] == fluid) {
-                // Along the line of centres, half each: j takes its half when its loop meets the pair.
-                const Vector e = away / r;
-                const scalar closing = -(u[i] - u[j]).dot(e);
-                if (closing > 0) {
-                    du += 0.5 * std::min(closing, limit) * e;
+            Vector dr = Vector::Zero();
+            Vector du = Vector::Zero();
+            Vector wallStop = Vector::Zero();  // the largest approach across a wall surface within r0
+            scalar wallStopSpeed = 0;
+            for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                const auto j = list.indices[k];
+                if (types[j] == dummy) {
+                    continue;
                 }
-                continue;
-            }
-            // A wall stops the approach across its surface only, once, and lets the water
-            // slide along it (along the line of centres it acted as friction on the bed and
-            // held a dam-break surge back by 7 %); where its normal is unknown (a corner, an
-            // edge) along the line of centres. The wall is taken at rest: a moving wall
-            // pushes the water by its pressure alone, which the body's force counts.
-            const Vector& n = normals_[j];
-            if (n.squaredNorm() == 0) {
-                const Vector e = away / r;
-                const scalar closing = std::min(-u[i].dot(e), limit);
-                if (closing > 0) {
-                    du += closing * e;
+                const Vector away = x[i] - x[j];
+                const scalar r = away.norm();
+                if (!(r > 0 && r <= r0_)) {
+                    continue;
                 }
-                continue;
+                dr += (0.5 * (r0_ - r) / r) * away;
+                if (velocity_ != ShiftVelocity::approach) {
+                    continue;
+                }
+                const scalar limit = (r0_ - r) / dt;
+                if (types[j] == fluid) {
+                    // Along the line of centres, half each: j takes its half when its loop meets the pair.
+                    const Vector e = away / r;
+                    const scalar closing = -(u[i] - u[j]).dot(e);
+                    if (closing > 0) {
+                        du += 0.5 * std::min(closing, limit) * e;
+                    }
+                    continue;
+                }
+                // A wall stops the approach across its surface only, once, and lets the water
+                // slide along it (along the line of centres it acted as friction on the bed and
+                // held a dam-break surge back by 7 %); where its normal is unknown (a corner, an
+                // edge) along the line of centres. The wall is taken at rest: a moving wall
+                // pushes the water by its pressure alone, which the body's force counts.
+                const Vector& n = normals_[j];
+                if (n.squaredNorm() == 0) {
+                    const Vector e = away / r;
+                    const scalar closing = std::min(-u[i].dot(e), limit);
+                    if (closing > 0) {
+                        du += closing * e;
+                    }
+                    continue;
+                }
+                const scalar closing = std::min(-u[i].dot(n), limit);
+                if (closing > wallStopSpeed) {
+                    wallStopSpeed = closing;
+                    wallStop = closing * n;
+                }
             }
-            const scalar closing = std::min(-u[i].dot(n), limit);
-            if (closing > wallStopSpeed) {
-                wallStopSpeed = closing;
-                wallStop = closing * n;
-            }
+            shift_[i] = dr;
+            velocityChange_[i] = velocity_ == ShiftVelocity::displacement ? Vector(dr / dt) : Vector(du + wallStop);
         }
-        shift_[i] = dr;
-        velocityChange_[i] = velocity_ == ShiftVelocity::displacement ? Vector(dr / dt) : Vector(du + wallStop);
     }
     for (std::ptrdiff_t i = 0; i < count; ++i) {
         x[i] += shift_[i];

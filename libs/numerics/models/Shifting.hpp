@@ -32,6 +32,9 @@
 
 #include "numerics/models/ModelTable.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace mps::numerics {
 
 enum class ShiftVelocity { unchanged, displacement, approach };
@@ -48,6 +51,7 @@ private:
     scalar r0_;
     ShiftVelocity velocity_;
     std::vector<Vector> shift_, velocityChange_, normals_;
+    std::vector<std::uint8_t> fluid_;  // the threads share the fluid particles (balancedRange)
 };
 
 } // namespace mps::numerics
