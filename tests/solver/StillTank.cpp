@@ -157,3 +157,53 @@ TEST_CASE("still water keeps its particles, its surface and its bottom pressure 
         }
     }
 }
+
+TEST_CASE("in 3D, still water stays hydrostatic and at rest with the standard and the paper's walls",
+          "[solver][stillTank][3D]")
+{
+    // 10 x 10 x 10 fluid particles at l0 = 0.02 m, 0.5 s: with the default dummy-particle
+    // walls and with the paper's one-layer Neumann condition (3D normals).
+    const std::string walls = GENERATE(as<std::string>{}, "dummyParticles", "neumann");
+    INFO("walls: " << walls);
+    test::TankSpec spec;
+    spec.l0 = 0.02;
+    spec.tankColumns = spec.fluidColumns = 10;
+    spec.fluidRows = 10;
+    spec.tankRows = 14;
+    spec.tankDepth = 10;
+    const scalar depth = spec.fluidRows * spec.l0;
+    const auto root = test::scratchCase("stillTank3D-" + walls);
+    test::CaseFiles files(spec);
+    files.text["system/controlDict"] += "endTime 0.5;\nwriteInterval 0.25;\n";
+    files.text["system/mpsSchemes"] += "wallBoundary " + walls + ";\n";
+    const ParticleFields initial = test::makeTank(spec);
+    files.write(root, initial);
+    const auto run = test::runTool("mpsSolve", root);
+    INFO(run.tail());
+    REQUIRE(run.exitCode == 0);
+
+    const ParticleFields last = readTimeFolder(Case(root), "0.5");
+    REQUIRE(last.size() == initial.size());
+    scalar maxSpeed = 0;
+    scalar sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < last.size(); ++i) {
+        if (!last.isFluid(i)) {
+            continue;
+        }
+        maxSpeed = std::max(maxSpeed, last.U()[i].norm());
+        const Vector& x = last.position()[i];
+        const bool central = std::abs(x.x() - 0.1) < 0.05 && std::abs(x.z() - 0.1) < 0.05;
+        if (central && x.y() < spec.l0) {  // the first layer, l0/2 above the bed
+            sum += last.p()[i];
+            ++count;
+        }
+    }
+    REQUIRE(count > 0);
+    // At rest as the 2D tank (3 % of sqrt(g H)); the first layer at rho g (H - l0), the top
+    // particles' centres (p = 0) sitting l0/2 below the water's top, within 2 % of rho g H.
+    CHECK(maxSpeed < 0.03 * std::sqrt(g * depth));
+    const scalar firstLayer = sum / count;
+    INFO("first layer " << firstLayer << " Pa, rho g (H - l0) = " << rho * g * (depth - spec.l0) << " Pa");
+    CHECK(std::abs(firstLayer - rho * g * (depth - spec.l0)) < 0.02 * rho * g * depth);
+}
