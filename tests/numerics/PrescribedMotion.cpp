@@ -231,6 +231,11 @@ TEST_CASE("rigidBodies input errors", "[motion][rigidBodies][errors]")
                       Catch::Contains("expected axes x, y or z, not 'w'"));
     CHECK_THROWS_WITH(make("a { shapes (tank); motion floating; mass 1; addedMassCoefficient -1; }"),
                       Catch::Contains("must not be negative"));
+    CHECK_THROWS_WITH(make("a\n{\n    shapes (tank);\n    motion floating;\n    mass 1;\n    inertia (1 0 0 1 0);\n}"),
+                      Catch::Contains("rigidBodiesCoeffs:6") && Catch::Contains("as 6 numbers") &&
+                          Catch::Contains("not 5"));
+    CHECK_THROWS_WITH(make("a { shapes (tank); motion floating; mass 1; inertia (1 2 0 1 0 1); }"),
+                      Catch::Contains("no negative principal moment"));
 
     // A fluid shape cannot be a body.
     RigidBodies bodies(ModelSetup{

@@ -3,6 +3,7 @@
 // torque-free asymmetric body, the 2D restriction, constraints, point kinematics and the
 // state's restart.
 
+#include "numerics/bodies/FloatingBody.hpp"
 #include "numerics/bodies/MassProperties.hpp"
 #include "numerics/bodies/RigidBodyDynamics.hpp"
 
@@ -391,4 +392,23 @@ TEST_CASE("a body without mass or with a singular inertia it could turn about is
     noRotation.fixedRotation = true;
     CHECK_NOTHROW(RigidBodyDynamics(body, 3, noRotation));
     CHECK_THROWS_WITH(massProperties(std::vector<Vector>{}, 1.0, 0.01, 3), Catch::Contains("without particles"));
+}
+
+TEST_CASE("a floating body turns with the inertia it is given, else with its particles'", "[rigidBody]")
+{
+    // Four particles of a 2D box, 1 kg; a moment of 2 N m about z for one step of 0.01 s,
+    // with no stabilising mass: omega = M dt / I.
+    const std::vector<Vector> reference{Vector(0, 0, 0), Vector(0.01, 0, 0), Vector(0, 0.01, 0),
+                                        Vector(0.01, 0.01, 0)};
+    const auto omegaAfterOneStep = [&](const std::string& extra) {
+        FloatingBody body(Dictionary::parse("motion floating; mass 1; addedMassCoefficient 0; " + extra, "box"), 2,
+                          0.01);
+        body.setReference(reference);
+        body.advance(Vector::Zero(), Vector(0, 0, 2), Vector::Zero(), 1000, 0.01);
+        return body.state().angularVelocity.z();
+    };
+    CHECK(omegaAfterOneStep("inertia (0 0 0 0 0 0.5);") == Approx(2 * 0.01 / 0.5).epsilon(1e-12));
+    // The particles' own: four cells of side l0 about their centre, m (l0^2 / 6 + l0^2 / 2).
+    const scalar own = 1.0 * (0.01 * 0.01 / 6 + 0.01 * 0.01 / 2);
+    CHECK(omegaAfterOneStep("") == Approx(2 * 0.01 / own).epsilon(1e-9));
 }

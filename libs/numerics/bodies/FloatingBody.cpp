@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
 
@@ -9,8 +10,8 @@ namespace mps::numerics {
 
 FloatingBody::FloatingBody(const Dictionary& dict, int dimension, scalar l0) : dimension_(dimension), l0_(l0)
 {
-    dict.checkKeywords({"motion", "mass", "density", "centreOfMass", "fixedTranslation", "fixedRotation",
-                        "addedMassCoefficient"});
+    dict.checkKeywords({"motion", "mass", "density", "centreOfMass", "inertia", "fixedTranslation",
+                        "fixedRotation", "addedMassCoefficient"});
     addedMassCoefficient_ = dict.getOrDefault<scalar>("addedMassCoefficient", 1);
     if (!(addedMassCoefficient_ >= 0)) {
         throw dict.error("addedMassCoefficient", "the added-mass coefficient must not be negative");
@@ -32,6 +33,22 @@ FloatingBody::FloatingBody(const Dictionary& dict, int dimension, scalar l0) : d
     if (dict.found("centreOfMass")) {
         centreOfMass_ = dict.get<Vector>("centreOfMass");
     }
+    if (dict.found("inertia")) {
+        // OpenFOAM's symmTensor order: xx xy xz yy yz zz.
+        const auto components = dict.get<std::vector<scalar>>("inertia");
+        if (components.size() != 6) {
+            throw dict.error("inertia", "expected the inertia about the centre of mass as 6 numbers "
+                                        "(xx xy xz yy yz zz, kg m^2), not " + std::to_string(components.size()));
+        }
+        Eigen::Matrix3d inertia;
+        inertia << components[0], components[1], components[2], components[1], components[3], components[4],
+            components[2], components[4], components[5];
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(inertia);
+        if (!(principal.eigenvalues().minCoeff() >= 0)) {
+            throw dict.error("inertia", "an inertia tensor has no negative principal moment");
+        }
+        inertia_ = inertia;
+    }
     for (const auto& axis : dict.getOrDefault<std::vector<std::string>>("fixedTranslation", {})) {
         if (axis != "x" && axis != "y" && axis != "z") {
             throw dict.error("fixedTranslation", "expected axes x, y or z, not '" + axis + "'");
@@ -52,6 +69,9 @@ void FloatingBody::setReference(std::span<const Vector> reference)
         const Vector d = *centreOfMass_ - body.centreOfMass;
         body.inertia += body.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
         body.centreOfMass = *centreOfMass_;
+    }
+    if (inertia_) {
+        body.inertia = *inertia_;
     }
     referenceCentre_ = body.centreOfMass;
     volume_ = count * cell;

@@ -3,11 +3,12 @@
 //     A wall shape that floats: a rigid body moved by the fluid's pressure and the body
 //     force (RigidBodyDynamics.hpp). Its mass is given (`mass`, kg; per metre of span in
 //     2D) or follows from a `density` and its particles, each a lattice cell; its centre of
-//     mass and inertia come from its particles (MassProperties.hpp), the centre unless
-//     `centreOfMass` is given.
+//     mass and inertia come from its particles (MassProperties.hpp) unless `centreOfMass`
+//     or `inertia` (about the centre of mass) is given.
 //
 //     The fluid's force (models/RigidBodies.cpp computes it, for every body) is the pressure
-//     alone, no viscous stress, integrated over the body's surface, taken as the
+//     integrated over the body's surface (and, with laminarViscosity, the viscous term's
+//     reaction on the body's particles), the surface taken as the
 //     lattice cell faces of its particles that have no body particle beyond them: a
 //     closed surface whose face vectors sum to zero, so a uniform pressure gives no force
 //     and a hydrostatic one exactly the weight of the water the cells displace. The
@@ -41,6 +42,7 @@
 //         motion      floating;
 //         density     500;            // kg/m^3, or: mass 12.5;
 //         centreOfMass (0.5 0.3 0);   // optional
+//         inertia (0.1 0 0 0.1 0 0.2);  // optional: xx xy xz yy yz zz about the centre, kg m^2
 //         fixedTranslation (x);       // optional: world axes the centre does not move along
 //         fixedRotation    no;        // optional
 //         addedMassCoefficient 1;     // optional, C of the stabilising mass
@@ -85,6 +87,7 @@ private:
     scalar l0_;
     std::optional<scalar> mass_, density_;
     std::optional<Vector> centreOfMass_;
+    std::optional<Eigen::Matrix3d> inertia_;
     RigidBodyConstraints constraints_;
     scalar addedMassCoefficient_ = 1;
     scalar volume_ = 0;  // of its particles' cells
