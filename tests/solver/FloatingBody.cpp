@@ -86,6 +86,24 @@ scalar meanAfter(const std::vector<std::vector<scalar>>& rows, std::size_t c, sc
     return sum / count;
 }
 
+// The extremes of a floating body's motion over its state rows: the lowest and highest centre
+// (y), the fastest centre speed and the largest rotation (degrees).
+struct Excursion {
+    scalar lowest = 1, highest = 0, fastest = 0, turned = 0;
+};
+
+Excursion excursion(const std::vector<std::vector<scalar>>& rows)
+{
+    Excursion e;
+    for (const auto& row : rows) {
+        e.lowest = std::min(e.lowest, row[2]);
+        e.highest = std::max(e.highest, row[2]);
+        e.fastest = std::max(e.fastest, std::sqrt(row[7] * row[7] + row[8] * row[8] + row[9] * row[9]));
+        e.turned = std::max(e.turned, std::sqrt(row[4] * row[4] + row[5] * row[5] + row[6] * row[6]));
+    }
+    return e;
+}
+
 } // namespace
 
 TEST_CASE("a box held under still water feels Archimedes' buoyancy", "[solver][rigidBodies][floating]")
@@ -144,19 +162,13 @@ TEST_CASE("a box of half the water's density at the draft of its weight stays th
     INFO(run.tail());
     REQUIRE(run.exitCode == 0);
     const auto rows = stateRows(root);
-    scalar lowest = 1, highest = 0, fastest = 0, roll = 0;
-    for (const auto& row : rows) {
-        lowest = std::min(lowest, row[2]);
-        highest = std::max(highest, row[2]);
-        fastest = std::max(fastest, std::hypot(row[7], row[8]));
-        roll = std::max(roll, std::abs(row[6]));
-    }
+    const Excursion e = excursion(rows);
     // For 0.6 s, the centre stays within 2 % of the draft (0.5 mm) of 0.195 m, the box at rest as
     // still water is (2 % of sqrt(g h)), upright within a degree.
-    CHECK(lowest > 0.195 - 0.02 * 0.025);
-    CHECK(highest < 0.195 + 0.02 * 0.025);
-    CHECK(fastest < 0.02 * std::sqrt(g * 0.05));
-    CHECK(roll < 1);
+    CHECK(e.lowest > 0.195 - 0.02 * 0.025);
+    CHECK(e.highest < 0.195 + 0.02 * 0.025);
+    CHECK(e.fastest < 0.02 * std::sqrt(g * 0.05));
+    CHECK(e.turned < 1);
     // The water carries its weight.
     CHECK(std::abs(meanAfter(rows, 14, 0.2) / (500 * g * 0.1 * 0.05) - 1) < 0.02);
 }
@@ -178,20 +190,14 @@ TEST_CASE("in 3D, a box of half the water's density at the draft of its weight s
     INFO(run.tail());
     REQUIRE(run.exitCode == 0);
     const auto rows = stateRows(root);
-    scalar lowest = 1, highest = 0, fastest = 0, turned = 0;
-    for (const auto& row : rows) {
-        lowest = std::min(lowest, row[2]);
-        highest = std::max(highest, row[2]);
-        fastest = std::max(fastest, std::sqrt(row[7] * row[7] + row[8] * row[8] + row[9] * row[9]));
-        turned = std::max(turned, std::sqrt(row[4] * row[4] + row[5] * row[5] + row[6] * row[6]));
-    }
-    CAPTURE(lowest, highest, fastest, turned);
+    const Excursion e = excursion(rows);
+    CAPTURE(e.lowest, e.highest, e.fastest, e.turned);
     // As in 2D: for 0.4 s the centre within 2 % of the draft of 0.19 m, the box at rest as
     // still water is (2 % of sqrt(g h)), upright within a degree.
-    CHECK(lowest > 0.19 - 0.02 * 0.03);
-    CHECK(highest < 0.19 + 0.02 * 0.03);
-    CHECK(fastest < 0.02 * std::sqrt(g * 0.06));
-    CHECK(turned < 1);
+    CHECK(e.lowest > 0.19 - 0.02 * 0.03);
+    CHECK(e.highest < 0.19 + 0.02 * 0.03);
+    CHECK(e.fastest < 0.02 * std::sqrt(g * 0.06));
+    CHECK(e.turned < 1);
     // The water carries its weight.
     CHECK(std::abs(meanAfter(rows, 14, 0.2) / (500 * g * 0.08 * 0.06 * 0.08) - 1) < 0.02);
 }
