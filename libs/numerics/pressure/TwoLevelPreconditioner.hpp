@@ -17,7 +17,7 @@
 //     rounding does). E is sparse (an aggregate touches its neighbours only) and factorised
 //     by a sparse Cholesky every setUp. On the 7200-particle dam break (one thread) the
 //     ordering and factorisation of E and the coarse solves, the parts that run on one
-//     thread, are about a sixth of the solve.
+//     thread, are about 14 % of the solve (a profile, 21 December 2026).
 //
 //     Against hypre's BoomerAMG (pressure/BoomerAMG.hpp): both keep their iterations flat
 //     from 10^4 to 10^6 particles (38 and 15-17 on the dam break from rest), but a V-cycle
