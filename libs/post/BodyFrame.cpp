@@ -32,7 +32,9 @@ BodyFrame::BodyFrame(const Dictionary& dict, const Case& simulationCase)
     }
     noReference_ = dict.error("frame", "locations in the frame of body '" + *body_ +
                                            "' follow its particles over time folders, and this one has no "
-                                           "particles of it with 'position0' and 'shape' (mpsSolve writes both)");
+                                           "particles of it with '" + numerics::RigidBodies::referenceField +
+                                           "' and '" + numerics::RigidBodies::shapeField +
+                                           "' (mpsSolve writes both)");
 }
 
 std::vector<Vector> BodyFrame::place(const std::vector<Vector>& reference, const numerics::ParticleState& state) const
@@ -55,13 +57,14 @@ std::vector<Vector> BodyFrame::place(const std::vector<Vector>& reference, const
 std::vector<Vector> BodyFrame::placeByParticles(const std::vector<Vector>& reference,
                                                 const ParticleFields& particles) const
 {
-    const std::string referenceField = "position0";
-    if (!particles.has(referenceField) || !particles.has("shape")) {
+    const std::string& referenceField = numerics::RigidBodies::referenceField;
+    const std::string& shapeField = numerics::RigidBodies::shapeField;
+    if (!particles.has(referenceField) || !particles.has(shapeField)) {
         throw *noReference_;
     }
     const auto& x0 = particles.get<Vector>(referenceField);
     const auto& x = particles.position();
-    const auto& shape = particles.get<label>("shape");
+    const auto& shape = particles.get<label>(shapeField);
     std::vector<std::size_t> members;
     for (std::size_t i = 0; i < particles.size(); ++i) {
         if (!particles.isFluid(i) && std::find(shapes_.begin(), shapes_.end(), shape[i]) != shapes_.end()) {

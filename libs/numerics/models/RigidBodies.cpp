@@ -9,8 +9,6 @@ namespace mps::numerics {
 
 namespace {
 
-const std::string referenceField = "position0";
-const std::string shapeField = "shape";
 constexpr auto fluid = static_cast<label>(ParticleType::fluid);
 
 } // namespace

@@ -75,8 +75,12 @@ public:
     };
     const std::vector<Body>& bodies() const { return bodies_; }
 
-    // The viscous force of the fluid on each wall particle, when laminarViscosity runs
-    // (LaminarViscosity.hpp): the bodies add it to the pressure's force.
+    // The particle fields the bodies use: each particle's shape (as mpsGenerate writes it),
+    // its reference position (written with every time folder), and the viscous force of the
+    // fluid on each wall particle when laminarViscosity runs (LaminarViscosity.hpp), which
+    // the bodies add to the pressure's force.
+    static inline const std::string shapeField = "shape";
+    static inline const std::string referenceField = "position0";
     static inline const std::string viscousForceField = "wallViscousForce";
     // Where body b is at `time` (at the end of the last step for a floating body): the
     // centre (of mass, or the prescribed motion's origin moved), the rotation vector from
