@@ -30,16 +30,23 @@ if(MPS_SANITIZE)
 endif()
 
 option(MPS_BUILD_TESTS "Build the Catch2 test suite" ON)
-# MPI and hypre (whose BoomerAMG is one pressure preconditioner; Debian builds it on MPI).
-# OFF builds the one-machine suite without either: `preconditioner BoomerAMG` is then an
-# error that says so.
-option(MPS_MPI "Build with MPI and hypre" ON)
+# MPI (mpsSolve -parallel), PETSc (the distributed pressure solve) and hypre (whose
+# BoomerAMG is one pressure preconditioner; Debian builds it on MPI). OFF builds the
+# one-machine suite without them: -parallel, `solver PETSc` and `preconditioner BoomerAMG`
+# are then errors that say so.
+option(MPS_MPI "Build with MPI, PETSc and hypre" ON)
 option(MPS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(SuiteSparse REQUIRED)
 if(MPS_MPI)
+    set(MPI_CXX_SKIP_MPICXX TRUE)
+    find_package(MPI REQUIRED COMPONENTS CXX)
     find_package(HYPRE REQUIRED)
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(PETSc REQUIRED IMPORTED_TARGET PETSc)
+    # mpirun for the tests that run on two processes (as root it needs --allow-run-as-root).
+    find_program(MPS_MPIEXEC NAMES mpirun mpiexec REQUIRED)
 endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOXML)

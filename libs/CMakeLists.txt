@@ -13,6 +13,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(parallel)
 add_subdirectory(numerics)
 add_subdirectory(post)
 add_subdirectory(vtk)

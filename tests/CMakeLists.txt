@@ -20,6 +20,6 @@ function(mps_add_test folder)
     set_tests_properties(${folder} PROPERTIES LABELS ${folder} ENVIRONMENT ${MPS_TEST_THREADS})
 endfunction()
 
-foreach(folder core geometry numerics neighbours solver post vtk validation tutorials fuzz stability)
+foreach(folder core geometry parallel numerics neighbours solver post vtk validation tutorials fuzz stability)
     add_subdirectory(${folder})
 endforeach()
