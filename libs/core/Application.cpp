@@ -202,7 +202,11 @@ int Application::run(int argc, char* argv[], const std::function<void(const Argu
         return 0;
     }
 
+    const bool parallel = parallel_ && values.count("parallel") > 0;
     try {
+        if (parallel && !parallel_->start()) {
+            std::cout.rdbuf(nullptr);
+        }
         std::string casePath;
         if (needsCase_) {
             casePath = fs::absolute(values["case"].as<std::string>()).lexically_normal().string();
@@ -226,7 +230,18 @@ int Application::run(int argc, char* argv[], const std::function<void(const Argu
     } catch (const std::exception& e) {
         printFatalError(e.what(), {});
     }
+    if (parallel) {
+        std::cerr << std::flush;
+        parallel_->abort();
+    }
     return 1;
+}
+
+void Application::addParallelOption(ParallelStart parallel)
+{
+    options_.add_options()("parallel", "run on the processes mpirun starts, each on its subdomain "
+                                       "(system/decomposeParDict)");
+    parallel_ = std::move(parallel);
 }
 
 } // namespace mps

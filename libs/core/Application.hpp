@@ -68,6 +68,15 @@ public:
     void addTimeSelection();
     // Tools that do not work on a case (none yet) can switch -case off.
     void withoutCase() { needsCase_ = false; }
+    // Adds -parallel (a run on the processes mpirun starts). When it is given, `start`
+    // joins them before the banner and says whether this process logs (the master);
+    // the others' standard output is discarded. A fatal error then calls `abort`, which
+    // stops every process (the others could wait for this one forever).
+    struct ParallelStart {
+        std::function<bool()> start;
+        std::function<void()> abort;
+    };
+    void addParallelOption(ParallelStart parallel);
 
     // Parses, prints the banner, runs `body`, and turns every escaping error into
     // `--> FATAL ERROR` and exit code 1. Returns the process exit code.
@@ -81,6 +90,7 @@ private:
     boost::program_options::options_description options_;
     bool timeSelection_ = false;
     bool needsCase_ = true;
+    std::optional<ParallelStart> parallel_;
 };
 
 // The suite's version string, e.g. "0.1.0".

@@ -126,12 +126,12 @@ scalar Time::fractionDone() const
     return span > 0 ? (value_ - startValue_) / span : 1;
 }
 
-void Time::write(const std::function<void(const std::string& timeName)>& writer)
+void Time::write(const std::function<void(const std::string& timeName)>& writer, bool ownsFolders)
 {
     const std::string name = timeName();
     writer(name);
     stepsSinceWrite_ = 0;
-    if (control_.purgeWrite == 0) {
+    if (control_.purgeWrite == 0 || !ownsFolders) {
         return;  // every folder is kept: nothing to remember
     }
     written_.push_back(name);

@@ -62,8 +62,9 @@ public:
     scalar fractionDone() const;
 
     // Writes the current state with `writer` (given the folder name), then removes the
-    // oldest folders this run wrote beyond purgeWrite.
-    void write(const std::function<void(const std::string& timeName)>& writer);
+    // oldest folders this run wrote beyond purgeWrite, unless `ownsFolders` is false (the
+    // processes of a parallel run other than the master, which writes).
+    void write(const std::function<void(const std::string& timeName)>& writer, bool ownsFolders = true);
 
 private:
     scalar endTolerance() const { return 1e-9 * std::max(1.0, std::abs(control_.endTime)); }

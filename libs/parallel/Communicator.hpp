@@ -48,6 +48,10 @@ public:
     // The master's buffer on every rank.
     void broadcast(Buffer& buffer) const;
     void barrier() const;
+    // Stops every process of the run with this exit code.
+    [[noreturn]] void abort(int code) const;
+    // How many of the processes run on this machine (this one included).
+    int localSize() const;
 
     // Points to the MPI_Comm, for libraries that take one (PETSc); an Error for this
     // process alone in a build without MPI.

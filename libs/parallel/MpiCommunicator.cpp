@@ -204,6 +204,25 @@ void Communicator::broadcast(Buffer& buffer) const
     MPI_Bcast(buffer.data(), static_cast<int>(size), MPI_BYTE, 0, comm(handle_));
 }
 
+void Communicator::abort(int code) const
+{
+    MPI_Abort(comm(handle_), code);
+    std::exit(code);  // not reached: MPI_Abort does not return
+}
+
+int Communicator::localSize() const
+{
+    if (size_ == 1) {
+        return 1;
+    }
+    MPI_Comm local;
+    MPI_Comm_split_type(comm(handle_), MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &local);
+    int size = 1;
+    MPI_Comm_size(local, &size);
+    MPI_Comm_free(&local);
+    return size;
+}
+
 void Communicator::barrier() const
 {
     if (size_ > 1) {

@@ -3,6 +3,8 @@
 
 #include "core/Error.hpp"
 
+#include <cstdlib>
+
 namespace mps::parallel {
 
 namespace {
@@ -58,5 +60,11 @@ std::vector<Buffer> Communicator::gatherToMaster(Buffer buffer) const
 
 void Communicator::broadcast(Buffer&) const {}
 void Communicator::barrier() const {}
+int Communicator::localSize() const { return 1; }
+
+void Communicator::abort(int code) const
+{
+    std::exit(code);
+}
 
 } // namespace mps::parallel

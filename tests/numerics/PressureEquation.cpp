@@ -2,6 +2,7 @@
 // the symmetry of each wall treatment, and the signs of the error-compensating source.
 
 #include "LatticeHelpers.hpp"
+#include "PressureColumn.hpp"
 
 #include "numerics/pressure/DensityErrorCompensation.hpp"
 #include "numerics/freeSurface/FreeSurface.hpp"
@@ -23,48 +24,7 @@ using namespace mps::numerics;
 
 namespace {
 
-// A block of fluid, 10 x 12 unless given, on a floor of one wall layer and two dummy
-// layers, top row flagged as free surface, particles predicted to have fallen by g dt^2.
-struct Column {
-    scalar l0 = 0.01, rho = 1000, dt = 1e-3;
-    std::vector<Vector> x;
-    std::vector<label> types;
-    KernelConstants kernel = KernelConstants::make(2, 0.01, {2.1, 2.1, 4.0});
-    NeighbourList list;
-    std::vector<scalar> n;
-    std::vector<std::uint8_t> surface;
-
-    explicit Column(int columns = 10, int rows = 12)
-    {
-        for (int b = -3; b < rows; ++b) {
-            for (int a = 0; a < columns; ++a) {
-                x.emplace_back((a + 0.5) * l0, (b + 0.5) * l0, 0);
-                types.push_back(b >= 0 ? 0 : b == -1 ? 1 : 2);
-                if (b >= 0) {
-                    x.back().y() -= 9.81 * dt * dt;
-                }
-            }
-        }
-        list = test::bruteForceNeighbours(x, kernel.maxRadius());
-        n.resize(x.size());
-        numberDensity(list, kernel.reNumberDensity, test::allOf(x.size()), n);
-        surface.assign(x.size(), 0);
-        for (std::size_t i = 0; i < x.size(); ++i) {
-            surface[i] = types[i] == 0 && x[i].y() > (rows - 1) * l0;
-        }
-    }
-
-    // With the wall treatment of that name (hydrostatic form of the Neumann condition).
-    PressureSystem assemble(const std::string& wallBoundary) const
-    {
-        PressureSystem system;
-        const auto walls = WallTreatment::types().select(wallBoundary, "test")({l0, false});
-        walls->updateMasks(types);
-        const PressureEquationInput input{list, x, types, n, surface, {}, {}, {}, rho, dt, 1, 0, Vector(0, -9.81, 0), {}};
-        assemblePressureSystem(kernel, *walls, input, system);
-        return system;
-    }
-};
+using test::Column;
 
 SolveResult solveWith(const std::string& solver, const PressureSystem& system, const std::string& preconditioner,
                       scalar tolerance, DenseVector& x)
@@ -318,9 +278,14 @@ TEST_CASE("the default pressure solver: two-level conjugate gradients for a symm
 TEST_CASE("an unknown pressure solver lists the valid ones", "[pressure]")
 {
     const Dictionary dict = Dictionary::parse("pressure\n{\n    solver GMRES;\n}", "mpsSolution");
+#ifdef MPS_HAVE_PETSC
+    const std::string names = "BiCGSTAB CHOLMOD KLU PCG PETSc UMFPACK";
+#else
+    const std::string names = "BiCGSTAB CHOLMOD KLU PCG UMFPACK";
+#endif
     CHECK_THROWS_WITH(PressureSolver::New(dict.subDict("pressure"), {}),
                       "mpsSolution:3: keyword 'solver' in dictionary 'mpsSolution.pressure': unknown pressure "
-                      "solver 'GMRES'; valid names: BiCGSTAB CHOLMOD KLU PCG UMFPACK");
+                      "solver 'GMRES'; valid names: " + names);
 }
 
 TEST_CASE("a preconditioner of the other iterative solver is refused", "[pressure]")

@@ -57,7 +57,11 @@ TEST_CASE("an unknown pressure solver lists the valid solvers", "[solver][bad]")
 {
     expectFailure("solver", [](test::CaseFiles& f) {
         f.text["system/mpsSolution"] = "pressure { solver GMRES; }\n";
-    }, "unknown pressure solver 'GMRES'; valid names: BiCGSTAB CHOLMOD KLU PCG UMFPACK");
+    }, std::string("unknown pressure solver 'GMRES'; valid names: BiCGSTAB CHOLMOD KLU PCG ") +
+#ifdef MPS_HAVE_PETSC
+           "PETSc " +
+#endif
+           "UMFPACK");
 }
 
 TEST_CASE("CHOLMOD and PCG are refused for the non-symmetric Neumann wall matrix", "[solver][bad]")

@@ -90,15 +90,30 @@ def cpu_seconds(folder, tool):
         return json.load(stream).get(tool)
 
 
-def run_tool(folder, tool, *arguments):
+def parallel_environment():
+    """The tools' environment for mpirun: OpenMPI refuses root and more processes than cores
+    unless told, and a test or validation run on a small machine (or in a container, as
+    root) needs both."""
+    env = tool_environment()
+    env.update({"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
+                "OMPI_MCA_rmaps_base_oversubscribe": "1"})
+    return env
+
+
+def run_tool(folder, tool, *arguments, processes=None):
     """Runs one tool on the case, writing log.<tool> and adding its CPU time to cpuTime.json
     (unlike the wall time, it hardly depends on what else the machine runs); a failure
-    raises with the log's end."""
+    raises with the log's end. With `processes`, the tool runs under mpirun with -parallel
+    (its CPU time is then mpirun's and its processes')."""
     log_path = os.path.join(folder, "log." + tool)
+    command = [tool, "-case", folder] + list(arguments)
+    env = tool_environment()
+    if processes:
+        command = ["mpirun", "-np", str(processes)] + command + ["-parallel"]
+        env = parallel_environment()
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     with open(log_path, "w") as log:
-        status = subprocess.call([tool, "-case", folder] + list(arguments), stdout=log,
-                                 stderr=subprocess.STDOUT, env=tool_environment())
+        status = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     times_path = os.path.join(folder, CPU_TIMES)
     times = {}
@@ -162,19 +177,27 @@ def tool_stamps(tools):
     return stamps
 
 
-def run_case(tutorial, folder, changes, tools=("mpsGenerate", "mpsSolve"), reuse=True):
+def run_case(tutorial, folder, changes, tools=("mpsGenerate", "mpsSolve"), reuse=True, processes=None):
     """Prepares and runs the case in `folder` unless a finished run of the same tutorial
-    inputs, changes and tool binaries is there already (and `reuse`); returns the folder."""
+    inputs, changes and tool binaries is there already (and `reuse`); returns the folder.
+    With `processes`, mpsSolve runs on that many (mpirun, -parallel; the case's
+    system/decomposeParDict set to as many subdomains)."""
     record = os.path.join(folder, "run.json")
     wanted = {"tutorial": os.path.abspath(tutorial), "inputs": inputs_digest(tutorial),
               "settings": settings_digest(), "changes": _fingerprint(changes), "tools": tool_stamps(tools)}
+    if processes:
+        wanted["processes"] = processes
+        changes = dict(changes)
+        decompose = {"numberOfSubdomains": str(processes)}
+        name = "system/decomposeParDict"
+        changes[name] = [changes[name], decompose] if name in changes else decompose
     if reuse and os.path.isfile(record):
         with open(record) as stream:
             if json.load(stream) == wanted:
                 return folder
     prepare_case(tutorial, folder, changes)
     for tool in tools:
-        run_tool(folder, tool)
+        run_tool(folder, tool, processes=processes if tool == "mpsSolve" else None)
     with open(record, "w") as stream:
         json.dump(wanted, stream, indent=1)
     return folder

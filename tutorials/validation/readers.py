@@ -1,10 +1,11 @@
 """Readers for the files the validation scripts compare: OpenFOAM-style sampler output
 written by mpsSolve/mpsProbes (postProcessing/<name>/<startTime>/<field>), the tools'
-logs, and the reference data in etc/data (columns after '#' comment lines or a text
-header)."""
+logs, the particle fields of time folders, and the reference data in etc/data (columns
+after '#' comment lines or a text header)."""
 
 import os
 import re
+import struct
 
 
 def read_columns(path, header_lines=0):
@@ -30,6 +31,32 @@ def read_columns(path, header_lines=0):
     if columns is None:
         raise ValueError("%s: no data" % path)
     return columns
+
+
+def read_field(case, time, name):
+    """A particle field of a time folder, ascii or binary: a list of numbers (scalar and
+    label fields) or of (x, y, z) tuples (vector fields)."""
+    path = os.path.join(case, time, name)
+    with open(path, "rb") as stream:
+        data = stream.read()
+    header = data.decode("latin-1")
+    kind = re.search(r"class\s+(\w+)Field;", header)
+    form = re.search(r"format\s+(\w+);", header)
+    start = re.search(r"\n(\d+)\n\(", header[header.index("FoamFile"):])
+    if not (kind and form and start):
+        raise ValueError("%s: expected a FoamFile header with class and format, then a count and '('" % path)
+    count = int(start.group(1))
+    at = header.index("FoamFile") + start.end()
+    width = 3 if kind.group(1) == "vector" else 1
+    if form.group(1) == "binary":
+        code = "<%d%s" % (count * width, "q" if kind.group(1) == "label" else "d")
+        values = list(struct.unpack_from(code, data, at))
+    else:
+        body = header[at:header.index(")", at) if width == 1 else header.index("\n)", at)]
+        values = [float(word) for word in body.replace("(", " ").replace(")", " ").split()]
+    if len(values) != count * width:
+        raise ValueError("%s: expected %d values, found %d" % (path, count * width, len(values)))
+    return values if width == 1 else [tuple(values[k:k + 3]) for k in range(0, len(values), 3)]
 
 
 def read_probes(path):

@@ -121,14 +121,16 @@ def tutorial_l0(name):
 
 
 def run(tutorial_name, l0=None, variant="default", end_time=None, reuse=True, extra_changes=None,
-        label=None):
+        label=None, processes=None):
     """Runs (or reuses) one tutorial at one resolution (default: the tutorial's) and setting;
-    `extra_changes` are applied on top, `label` then names the run instead of `variant`.
-    Returns the run's folder."""
+    `extra_changes` are applied on top, `label` then names the run instead of `variant`;
+    with `processes` mpsSolve runs in parallel on that many. Returns the run's folder."""
     l0 = tutorial_l0(tutorial_name) if l0 is None else l0
     change_set = changes(variant, l0, end_time)
     for name, change in (extra_changes or {}).items():
         change_set[name] = [change_set[name], change] if name in change_set else change
-    folder = run_folder(tutorial_name, l0, label or variant, end_time)
-    print("%s l0 = %g, %s: %s" % (tutorial_name, l0, label or variant, folder), flush=True)
-    return caseRunner.run_case(tutorial_dir(tutorial_name), folder, change_set, reuse=reuse)
+    name = (label or variant) + ("-np%d" % processes if processes else "")
+    folder = run_folder(tutorial_name, l0, name, end_time)
+    print("%s l0 = %g, %s: %s" % (tutorial_name, l0, name, folder), flush=True)
+    return caseRunner.run_case(tutorial_dir(tutorial_name), folder, change_set, reuse=reuse,
+                               processes=processes)

@@ -34,25 +34,33 @@ FunctionObject::FunctionObject(const FunctionObjectSetup& setup) : name_(setup.n
 
 void FunctionObject::execute(const ParticleState& state)
 {
+    if (!dueAfterStep(state.time, state.step, state.deltaT)) {
+        return;
+    }
+    if (control_ == Control::runTime) {
+        lastIndex_ = intervalIndex(state.time, state.deltaT);
+    }
+    sample(state);
+}
+
+bool FunctionObject::dueAfterStep(scalar time, label step, scalar deltaT) const
+{
     switch (control_) {
     case Control::timeStep:
-        if (state.step % static_cast<label>(interval_) == 0) {
-            sample(state);
-        }
-        return;
+        return step % static_cast<label>(interval_) == 0;
     case Control::writeTime:
-        return;
-    case Control::runTime: {
-        // As OpenFOAM's timeControl: the interval index, with half a step of slack so a
-        // step landing just short of an output time still counts.
-        const auto index = static_cast<label>(std::floor((state.time + 0.5 * state.deltaT) / interval_));
-        if (index > lastIndex_) {
-            lastIndex_ = index;
-            sample(state);
-        }
-        return;
+        return false;
+    case Control::runTime:
+        return intervalIndex(time, deltaT) > lastIndex_;
     }
-    }
+    return false;
+}
+
+// As OpenFOAM's timeControl: the interval index, with half a step of slack so a step landing
+// just short of an output time still counts.
+label FunctionObject::intervalIndex(scalar time, scalar deltaT) const
+{
+    return static_cast<label>(std::floor((time + 0.5 * deltaT) / interval_));
 }
 
 void FunctionObject::write(const ParticleState& state)

@@ -97,6 +97,9 @@ public:
     // After every solver step: samples when a timeStep or runTime writeControl asks.
     // Remembers the last run-time interval sampled, so call it once per step.
     void execute(const ParticleState& state);
+    // Whether execute() would sample after a step at this time, index and step length
+    // (a parallel run gathers the particles only then).
+    bool dueAfterStep(scalar time, label step, scalar deltaT) const;
     // At the solver's write times: samples with writeControl writeTime.
     void write(const ParticleState& state);
     // Samples this state: one row in each of the object's files.
@@ -110,6 +113,8 @@ public:
 private:
     enum class Control { timeStep, writeTime, runTime };
     static const Selector<Control>& controls();
+    // The run-time interval a time falls in, with half a step of slack (runTime control).
+    label intervalIndex(scalar time, scalar deltaT) const;
 
     std::string name_;
     Control control_ = Control::timeStep;

@@ -1,5 +1,7 @@
 #include "numerics/pressure/BoomerAMG.hpp"
 
+#include "parallel/Communicator.hpp"
+
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
@@ -27,35 +29,28 @@ struct IgnoreLeaksOfMpi {
 #endif
 };
 
-// MPI and hypre for this process, from the first BoomerAMG to exit. MPI is initialised
-// here only when nothing else has (a later MPI-parallel solver will have).
+// hypre for this process, from the first BoomerAMG to exit. MPI comes from
+// parallel::ensureMpi(), whose session was constructed first and so is destroyed after this
+// one: hypre is finalised before MPI. PETSc's PCHYPRE (pressure/PetscSolver.hpp) uses the
+// same hypre library, and Debian's PETSc 3.18 calls neither HYPRE_Init nor HYPRE_Finalize
+// with this hypre (2.26, older than PETSc's 2.28 for that); hypre creates its state at first
+// use and HYPRE_Init only when it is missing, so both work in either order in one process
+// (tests/numerics/PetscSolver.cpp).
 class HypreSession {
 public:
     HypreSession()
     {
         [[maybe_unused]] const IgnoreLeaksOfMpi ignore;
-        int initialised = 0;
-        MPI_Initialized(&initialised);
-        if (!initialised) {
-            int provided = 0;
-            MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-            ownsMpi_ = true;
-        }
+        parallel::ensureMpi();
         HYPRE_Init();
     }
     ~HypreSession()
     {
         [[maybe_unused]] const IgnoreLeaksOfMpi ignore;
         HYPRE_Finalize();
-        if (ownsMpi_) {
-            MPI_Finalize();
-        }
     }
     HypreSession(const HypreSession&) = delete;
     HypreSession& operator=(const HypreSession&) = delete;
-
-private:
-    bool ownsMpi_ = false;
 };
 
 void startHypre()

@@ -9,8 +9,9 @@
 //     dam break, docs/solver.md).
 //
 //     Debian's hypre runs on MPI, so the first BoomerAMG initialises MPI for this one
-//     process (no mpirun needed) and the process finalises it at exit; a run that does not
-//     select BoomerAMG never touches MPI.
+//     process if nothing has (parallel::ensureMpi(); no mpirun needed) and the process
+//     finalises it at exit, after hypre; a run that selects neither BoomerAMG nor PETSc nor
+//     -parallel never touches MPI.
 //
 // Usage: `preconditioner BoomerAMG;` with the PCG solver; its settings:
 //     pressure/BoomerAMGSettings.hpp.

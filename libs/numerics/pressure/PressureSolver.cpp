@@ -2,6 +2,9 @@
 
 #include "numerics/Parallel.hpp"
 #include "numerics/pressure/ConjugateGradient.hpp"
+#ifdef MPS_HAVE_PETSC
+#include "numerics/pressure/PetscSolver.hpp"
+#endif
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
@@ -119,11 +122,13 @@ const Selector<Constructor::Function>& bicgstabPreconditioners()
 }
 
 // A solver: BiCGSTAB with the preconditioners it takes, conjugate gradients (whose
-// preconditioners PCGPreconditioner::New selects), or a direct factorisation.
+// preconditioners PCGPreconditioner::New selects), a direct factorisation, or PETSc's
+// Krylov solvers (which select their own preconditioners and Krylov method).
 struct SolverType {
     const Selector<Constructor::Function>* preconditioners = nullptr;
     bool conjugateGradient = false;
     Constructor::Function direct = nullptr;
+    bool petsc = false;
 };
 
 const Selector<SolverType>& solverTypes()
@@ -134,6 +139,9 @@ const Selector<SolverType>& solverTypes()
         {"UMFPACK", {nullptr, false, Constructor::of<DirectSolver<Eigen::UmfPackLU<ColumnMatrix>, false>>}},
         {"KLU", {nullptr, false, Constructor::of<DirectSolver<Eigen::KLU<ColumnMatrix>, false>>}},
         {"CHOLMOD", {nullptr, false, Constructor::of<DirectSolver<Eigen::CholmodSupernodalLLT<ColumnMatrix>, true>>}},
+#ifdef MPS_HAVE_PETSC
+        {"PETSc", {nullptr, false, nullptr, true}},
+#endif
     });
     return table;
 }
@@ -171,14 +179,25 @@ PressureSolverSettings PressureSolverSettings::read(const Dictionary& dict)
 }
 
 std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& dict, const PressureSolverSettings& settings,
-                                                    bool symmetricMatrix)
+                                                    bool symmetricMatrix, bool distributed)
 {
-    const char* defaultSolver = symmetricMatrix ? "PCG" : "BiCGSTAB";
+    const char* defaultSolver = distributed ? "PETSc" : symmetricMatrix ? "PCG" : "BiCGSTAB";
+#ifndef MPS_HAVE_PETSC
+    if (dict.getOrDefault<std::string>("solver", "") == "PETSc") {
+        throw dict.error("solver", "solver PETSc: this build has no PETSc (configured with -DMPS_MPI=OFF); "
+                                   "use PCG, or build with -DMPS_MPI=ON");
+    }
+#endif
     const SolverType& type = solverTypes().select(dict, "solver", defaultSolver);
     const std::string solver = dict.getOrDefault<std::string>("solver", defaultSolver);
     if (type.direct) {
         return type.direct(settings, solver);
     }
+#ifdef MPS_HAVE_PETSC
+    if (type.petsc) {
+        return std::make_unique<PetscSolver>(dict, settings, symmetricMatrix);
+    }
+#endif
     const std::string preconditioner =
         dict.getOrDefault<std::string>("preconditioner", type.conjugateGradient ? "twoLevel" : "diagonal");
     const std::string description = solver + " (" + preconditioner + ")";
@@ -186,6 +205,11 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const Dictionary& dict, cons
         return std::make_unique<ConjugateGradientSolver>(settings, description, PCGPreconditioner::New(dict, settings));
     }
     return type.preconditioners->select(dict, "preconditioner", "diagonal")(settings, description);
+}
+
+SolveResult PressureSolver::solve(const SparseMatrix&, const DenseVector&, DenseVector&, const UnknownPartition&)
+{
+    throw Error("pressure solver " + description() + " runs on one process only");
 }
 
 scalar relativeResidual(const SparseMatrix& A, const DenseVector& b, const DenseVector& x)

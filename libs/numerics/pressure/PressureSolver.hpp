@@ -17,14 +17,20 @@
 //       KLU       SuiteSparse's sparse LU for circuit-like matrices (direct, any matrix)
 //       CHOLMOD   SuiteSparse's supernodal Cholesky of -A: only for a symmetric matrix,
 //                 i.e. `wallBoundary dummyParticles;`
+//       PETSc     PETSc's conjugate gradients on -A for a symmetric matrix, BiCGSTAB
+//                 otherwise (pressure/PetscSolver.hpp); preconditioner BoomerAMG (hypre's,
+//                 through PETSc) | GAMG | jacobi | none. The one solver that also runs
+//                 distributed over the processes of a parallel run (distributed()); not in
+//                 a build configured with -DMPS_MPI=OFF
 //     The residual reported is |b - A x| / |b| (|A x| when b = 0). A solve that stops above
 //     the tolerance is reported as not converged; the caller decides what that means.
 //
 // Usage (system/mpsSolution)
 //     pressure
 //     {
-//         solver          PCG;        // BiCGSTAB | PCG | UMFPACK | KLU | CHOLMOD
+//         solver          PCG;        // BiCGSTAB | PCG | UMFPACK | KLU | CHOLMOD | PETSc
 //         preconditioner  twoLevel;   // none | diagonal | ILUT (BiCGSTAB) | incompleteCholesky, BoomerAMG, twoLevel (PCG)
+//                                     // | BoomerAMG, GAMG, jacobi, none (PETSc)
 //         dropTolerance   1e-4;       // ILUT only
 //         fillFactor      10;         // ILUT only
 //         tolerance       1e-6;
@@ -39,9 +45,14 @@
 
 #include <Eigen/SparseCore>
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
+
+namespace mps::parallel {
+class Communicator;
+}
 
 namespace mps::numerics {
 
@@ -68,12 +79,32 @@ struct SolveResult {
     bool converged = false;
 };
 
+// The share of a pressure system that one process of a parallel run holds. Its local
+// unknowns [0, ownedRows) are the rows it owns; the others are halo copies of unknowns other
+// processes own, columns only. globalIndex gives each local unknown's row in the whole
+// system (-1: not an unknown where it is owned, so its column is dropped: p = 0 there).
+// The owned rows of all processes, in rank order, number the whole system's rows.
+struct UnknownPartition {
+    const parallel::Communicator* communicator = nullptr;
+    std::size_t ownedRows = 0;
+    std::int64_t globalRows = 0;
+    std::vector<std::int64_t> globalIndex;
+};
+
 class PressureSolver {
 public:
     virtual ~PressureSolver() = default;
 
     // Solves A x = b; x holds the initial guess on entry.
     virtual SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x) = 0;
+    // Solves the whole system of which this process holds `partition`: the rows
+    // [0, ownedRows) of A, b and x are its own (x the initial guess on entry, the
+    // solution on return), the other rows are ignored. Every process calls it together;
+    // the result (iterations, residual over the whole system) is the same on each. Only
+    // solvers that run on several processes implement it (distributed()).
+    virtual SolveResult solve(const SparseMatrix& A, const DenseVector& b, DenseVector& x,
+                              const UnknownPartition& partition);
+    virtual bool distributed() const { return false; }
     // True when the method is only valid for a symmetric matrix.
     virtual bool needsSymmetricMatrix() const { return false; }
     // "BiCGSTAB (diagonal)", "UMFPACK", ...: for the log.
@@ -81,10 +112,11 @@ public:
 
     // The `solver` of the `pressure` dictionary and, for a Krylov solver, its
     // `preconditioner`. By default PCG with the two-level preconditioner for a symmetric
-    // matrix (the standard walls'), else BiCGSTAB with the diagonal; an unknown name, or a
-    // preconditioner of the other Krylov solver, is an Error naming the valid ones.
+    // matrix (the standard walls'), else BiCGSTAB with the diagonal, and PETSc for a system
+    // `distributed` over processes; an unknown name, or a preconditioner of the other
+    // Krylov solver, is an Error naming the valid ones.
     static std::unique_ptr<PressureSolver> New(const Dictionary& pressure, const PressureSolverSettings& settings,
-                                               bool symmetricMatrix = true);
+                                               bool symmetricMatrix = true, bool distributed = false);
     // Constructors take the settings and the description for the log.
     using Constructor = Factory<PressureSolver, const PressureSolverSettings&, std::string>;
 };

@@ -101,7 +101,8 @@ template <class T> void eraseRemoved(std::vector<T>& values, const std::vector<b
 
 } // namespace
 
-MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObjectTypes, std::ostream& log)
+MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObjectTypes, std::ostream& log,
+                     const parallel::Communicator* processes)
     : case_(std::move(simulationCase)),
       log_(log),
       runTime_(case_, ControlDict::read(case_)),
@@ -119,7 +120,7 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
     const Dictionary solution = case_.readSystem("mpsSolution");
     const Dictionary& pressure = solution.subDict("pressure");
     pressureSettings_ = PressureSolverSettings::read(pressure);
-    pressureSolver_ = PressureSolver::New(pressure, pressureSettings_, walls_->symmetricMatrix());
+    pressureSolver_ = PressureSolver::New(pressure, pressureSettings_, walls_->symmetricMatrix(), processes != nullptr);
     if (pressureSolver_->needsSymmetricMatrix() && !walls_->symmetricMatrix()) {
         throw pressure.error("solver", "pressure solver " + pressureSolver_->description() +
                                            " needs a symmetric matrix, but the Neumann walls substituted into the "
@@ -142,8 +143,24 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
     searchSettings.skin = schemes_.skin * lattice_.l0;
     search_ = schemes_.neighbourSearch(searchSettings);
 
-    functionObjects_ = newFunctionObjects(runTime_.control().functions, functionObjectTypes, case_, lattice_,
-                                          runTime_.startTimeName(), runTime_.control().writePrecision);
+    if (processes) {
+        checkParallelSupport();
+        if (!pressureSolver_->distributed()) {
+            throw pressure.error("solver", "pressure solver " + pressureSolver_->description() +
+                                               " runs on one process; with -parallel use 'solver PETSc;' (the "
+                                               "default there)");
+        }
+        // The halo reaches past the support radius by the search's skin, and by at least l0
+        // for what the particles move in a step (check() makes sure they do not move more).
+        parallel_ = std::make_unique<ParallelRun>(case_, *processes, lattice_.dimension,
+                                                  kernel_.maxRadius() + std::max(searchSettings.skin, lattice_.l0));
+        parallel_->distribute(particles_, domain_.bounds);
+    }
+    // Only the master writes, so only it samples.
+    if (!parallel_ || parallel_->comm().master()) {
+        functionObjects_ = newFunctionObjects(runTime_.control().functions, functionObjectTypes, case_, lattice_,
+                                              runTime_.startTimeName(), runTime_.control().writePrecision);
+    }
     logSetup();
 }
 
@@ -163,6 +180,20 @@ void MpsSolver::checkDomainHoldsFluid() const
               << kernel_.dimension << " dimensions";
             throw case_.readSystem("mpsSchemes").subDict("domain").error("max", s.str());
         }
+    }
+}
+
+void MpsSolver::checkParallelSupport() const
+{
+    if (!walls_->symmetricMatrix()) {
+        throw case_.readSystem("mpsSchemes").error("wallBoundary",
+            "mpsSolve -parallel does not run the Neumann walls yet (each wall takes its pressure from a fluid "
+            "partner that may be another process's); use 'wallBoundary dummyParticles;', the default");
+    }
+    if (models_->has("rigidBodies")) {
+        throw case_.readConstant("mpsModels").error("models",
+            "mpsSolve -parallel does not run the model rigidBodies yet (a body's force sums over the "
+            "processes); run this case on one process");
     }
 }
 
@@ -214,11 +245,25 @@ void MpsSolver::readStartState()
 
 void MpsSolver::logSetup()
 {
-    std::size_t counts[3] = {0, 0, 0};
+    std::int64_t counts[3] = {0, 0, 0};
     for (const label t : particles_.type()) {
         ++counts[t];
     }
     std::ostringstream s;
+    if (parallel_) {
+        for (auto& count : counts) {
+            count = parallel_->comm().sum(count);
+        }
+        const parallel::DecomposeSettings& d = parallel_->settings();
+        s << "Processes: " << parallel_->comm().size() << ", decomposeParDict method "
+          << (d.method == parallel::DecompositionMethod::simple ? "simple" : "recursiveBisection")
+          << ", particles by process (";
+        for (std::size_t r = 0; r < parallel_->counts().size(); ++r) {
+            s << (r ? " " : "") << parallel_->counts()[r];
+        }
+        s << "), imbalance " << parallel_->imbalance() << ", halo width " << parallel_->haloWidth() / lattice_.l0
+          << " l0\n";
+    }
     s << "Starting from time " << runTime_.startTimeName() << " (step " << runTime_.timeIndex() << "): " << counts[0]
       << " fluid, " << counts[1] << " wall, " << counts[2] << " dummy particles\n";
     s << "Lattice: dimension " << kernel_.dimension << ", l0 " << kernel_.l0 << "\n";
@@ -286,7 +331,7 @@ scalar MpsSolver::maxParticleSpeed() const
     for (const Vector& u : particles_.U()) {
         maxSpeed2 = std::max(maxSpeed2, u.squaredNorm());
     }
-    return std::sqrt(maxSpeed2);
+    return std::sqrt(parallel_ ? parallel_->comm().max(maxSpeed2) : maxSpeed2);
 }
 
 scalar MpsSolver::courantSpeed() const
@@ -295,9 +340,11 @@ scalar MpsSolver::courantSpeed() const
     if (runTime_.control().courantSpeed == ControlDict::CourantSpeed::particle) {
         return speed;
     }
-    // The list and the masks are those of the last step (or of run()'s start).
-    return std::max(speed, maxApproachSpeed(currentNeighbours(), particles_.position(), particles_.U(),
-                                            walls_->fluid(), kernel_.reNumberDensity));
+    // The list and the masks are those of the last step (or of run()'s start, or of
+    // prepareStep()). With a halo every pair is seen by a process that owns one of the two.
+    const scalar approach = maxApproachSpeed(currentNeighbours(), particles_.position(), particles_.U(),
+                                             walls_->fluid(), kernel_.reNumberDensity);
+    return std::max(speed, parallel_ ? parallel_->comm().max(approach) : approach);
 }
 
 const NeighbourList& MpsSolver::currentNeighbours() const
@@ -315,11 +362,27 @@ void MpsSolver::startFromCurrentState()
 {
     search_->rebuildAtNextUpdate();
     const ControlDict& control = runTime_.control();
-    if (control.adjustTimeStep && control.courantSpeed == ControlDict::CourantSpeed::approach) {
-        // The approach speed needs the neighbours of the positions as they are now.
+    if (!parallel_ && control.adjustTimeStep && control.courantSpeed == ControlDict::CourantSpeed::approach) {
+        // The approach speed needs the neighbours of the positions as they are now
+        // (prepareStep() finds them in a parallel run, with the halo).
         search_->update(particles_.position());
         compactedList_.reset();
         walls_->updateMasks(particles_.type());
+    }
+}
+
+void MpsSolver::prepareStep()
+{
+    if (!parallel_) {
+        return;
+    }
+    parallel_->redistribute(particles_, runTime_.timeIndex() + 1);
+    search_->rebuildAtNextUpdate();  // the particles are others than the list's
+    compactedList_.reset();
+    walls_->updateMasks(particles_.type());
+    const ControlDict& control = runTime_.control();
+    if (control.adjustTimeStep && control.courantSpeed == ControlDict::CourantSpeed::approach) {
+        search_->update(particles_.position());
     }
 }
 
@@ -366,6 +429,9 @@ void MpsSolver::startOfStepForces()
         for (Model* model : models_->at(Stage::collision)) {
             model->collide(context);
         }
+        if (parallel_ && !models_->at(Stage::explicitForces).empty()) {
+            parallel_->update(particles_, {"U"});
+        }
     }
     if (!models_->at(Stage::explicitForces).empty()) {
         const auto scope = timers_.measure(TimedStage::prediction);
@@ -382,6 +448,9 @@ void MpsSolver::predict()
     const auto scope = timers_.measure(TimedStage::prediction);
     startPositions_ = particles_.position();
     numerics::predict(particles_, runTime_.deltaT(), bodyForce_, acceleration_);
+    if (parallel_) {
+        parallel_->update(particles_, {"position", "U"});
+    }
     if (models_->at(Stage::motion).empty()) {
         wallAccelerations_.clear();  // walls at rest
         return;
@@ -409,6 +478,13 @@ void MpsSolver::detectFreeSurface()
     freeSurfaceCount_ = numerics::detectFreeSurface(schemes_.freeSurface, kernel_, search_->neighbours(),
                                                     particles_.position(), nStar_, walls_->surfaceCandidates(),
                                                     walls_->cover(), freeSurface_);
+    if (parallel_) {
+        // A copy near the halo's outer edge misses neighbours: its owner's flag holds.
+        parallel_->update(freeSurface_);
+        const auto own = static_cast<std::ptrdiff_t>(parallel_->owned());
+        freeSurfaceCount_ = static_cast<std::size_t>(parallel_->comm().sum(
+            static_cast<std::int64_t>(std::count(freeSurface_.begin(), freeSurface_.begin() + own, 1))));
+    }
 }
 
 void MpsSolver::assemblePressure()
@@ -456,12 +532,20 @@ void MpsSolver::solvePressure()
     {
         const auto scope = timers_.measure(TimedStage::solve);
         solution_ = system_.gather(particles_.p());
-        lastSolve_ = pressureSolver_->solve(system_.matrix, system_.source, solution_);
+        if (parallel_) {
+            lastSolve_ = pressureSolver_->solve(system_.matrix, system_.source, solution_,
+                                                parallel_->partition(system_));
+        } else {
+            lastSolve_ = pressureSolver_->solve(system_.matrix, system_.source, solution_);
+        }
         system_.scatter(solution_, particles_.p());
         if (schemes_.clampNegativePressure) {
             for (scalar& p : particles_.p()) {
                 p = std::max(p, scalar(0));
             }
+        }
+        if (parallel_) {
+            parallel_->update(particles_.p());
         }
     }
     if (lastSolve_.converged) {
@@ -510,6 +594,9 @@ void MpsSolver::shift()
         return;
     }
     const auto scope = timers_.measure(TimedStage::shifting);
+    if (parallel_) {
+        parallel_->update(particles_, {"position", "U"});
+    }
     StepContext context = stepContext(search_->neighbours());
     for (Model* model : models_->at(Stage::shifting)) {
         model->shift(context);
@@ -519,6 +606,15 @@ void MpsSolver::shift()
 void MpsSolver::check()
 {
     const auto scope = timers_.measure(TimedStage::checks);
+    if (parallel_) {
+        // From here on each process holds its own particles only.
+        parallel_->dropHalo(particles_);
+        const std::size_t own = particles_.size();
+        nCurrent_.resize(own);
+        nStar_.resize(own);
+        freeSurface_.resize(own);
+        checkHaloMargin();
+    }
     checkFinite("the pressure correction");
     if (schemes_.densityErrorCompensation) {
         particles_.get<scalar>(previousDensityField) = nCurrent_;
@@ -534,15 +630,47 @@ void MpsSolver::checkFinite(const char* stage) const
     const auto& x = particles_.position();
     const auto& u = particles_.U();
     const auto& p = particles_.p();
-    for (std::size_t i = 0; i < x.size(); ++i) {
+    std::string failure;
+    for (std::size_t i = 0; i < x.size() && failure.empty(); ++i) {
         if (!x[i].allFinite() || !u[i].allFinite() || !std::isfinite(p[i])) {
             std::ostringstream s;
             s << "non-finite value after " << stage << " at time " << runTime_.value() << ", step "
               << runTime_.timeIndex() << ": particle " << i << " (type " << particles_.type()[i]
               << ") position " << vectorText(x[i]) << " U " << vectorText(u[i]) << " p " << p[i]
               << "; the last state written is valid (try a smaller maxCo or maxDeltaT)";
-            throw Error(s.str());
+            failure = s.str();
         }
+    }
+    failTogether(failure);
+}
+
+void MpsSolver::failTogether(const std::string& failure) const
+{
+    const bool failed = parallel_ ? parallel_->comm().any(!failure.empty()) : !failure.empty();
+    if (!failed) {
+        return;
+    }
+    throw Error(failure.empty() ? "stopped at time " + std::to_string(runTime_.value()) + ", step " +
+                                      std::to_string(runTime_.timeIndex()) + ": another process failed"
+                                : failure);
+}
+
+void MpsSolver::checkHaloMargin() const
+{
+    const auto& x = particles_.position();
+    scalar moved = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        moved = std::max(moved, (x[i] - startPositions_[i]).norm());
+    }
+    moved = parallel_->comm().max(moved);
+    const scalar margin = parallel_->haloWidth() - kernel_.maxRadius();
+    if (moved > 0.5 * margin) {
+        std::ostringstream s;
+        s << "time " << runTime_.value() << ", step " << runTime_.timeIndex() << ": a particle moved "
+          << moved / kernel_.l0 << " l0 in one step, more than half the halo's margin of " << margin / kernel_.l0
+          << " l0 beyond the support radius, so neighbours on other processes may have been missed; lower "
+          << "maxCo or maxDeltaT, or raise the neighbour search's skin";
+        throw Error(s.str());
     }
 }
 
@@ -568,7 +696,7 @@ void MpsSolver::removeEscapedParticles()
             ++outflow;  // left by design, through an open face of the domain
             continue;
         }
-        if (lost++ == 0) {
+        if (lost++ == 0 && !parallel_) {
             std::ostringstream s;
             s << "time " << runTime_.value() << ", step " << runTime_.timeIndex() << ": particle " << i << " at " << vectorText(x[i]);
             if (outside) {
@@ -579,10 +707,15 @@ void MpsSolver::removeEscapedParticles()
             logWarning(s.str() + " and is removed");
         }
     }
+    if (parallel_) {
+        // The counts of all processes, logged by the master; the list is rebuilt next step.
+        lost = static_cast<std::size_t>(parallel_->comm().sum(static_cast<std::int64_t>(lost)));
+        outflow = static_cast<std::size_t>(parallel_->comm().sum(static_cast<std::int64_t>(outflow)));
+    }
     if (lost + outflow == 0) {
         return;
     }
-    if (lost > 1) {
+    if (lost > 1 || (parallel_ && lost > 0)) {
         logWarning(std::to_string(lost) + " particles left the domain or ran away in this step");
     }
     if (outflow > 0) {
@@ -591,7 +724,9 @@ void MpsSolver::removeEscapedParticles()
     }
     removed_ += static_cast<label>(lost + outflow);
     outflow_ += static_cast<label>(outflow);
-    compactedList_ = compacted(currentNeighbours(), remove);
+    if (!parallel_) {
+        compactedList_ = compacted(currentNeighbours(), remove);
+    }
     particles_.removeIf(remove);
     eraseRemoved(freeSurface_, remove);
     eraseRemoved(nStar_, remove);
@@ -603,6 +738,9 @@ void MpsSolver::checkRunaway() const
     std::size_t fluidCount = 0;
     for (const label t : particles_.type()) {
         fluidCount += t == fluid;
+    }
+    if (parallel_) {
+        fluidCount = static_cast<std::size_t>(parallel_->comm().sum(static_cast<std::int64_t>(fluidCount)));
     }
     // Outflow through open faces is by design: only the others tell of a blow-up.
     const label lostCount = removed_ - outflow_;
@@ -619,6 +757,10 @@ void MpsSolver::checkRunaway() const
 
 void MpsSolver::callFunctionObjects(void (FunctionObject::*call)(const ParticleState&))
 {
+    if (parallel_) {
+        callFunctionObjectsOnMaster(call);
+        return;
+    }
     const SolverStep step{kernel_, currentNeighbours(), nStar_, freeSurface_, lastSolve_.iterations,
                           lastSolve_.converged, removed_, outflow_, models_.get()};
     const ParticleState state{runTime_.value(), runTime_.timeIndex(), runTime_.deltaT(), particles_, &step};
@@ -627,9 +769,44 @@ void MpsSolver::callFunctionObjects(void (FunctionObject::*call)(const ParticleS
     }
 }
 
+// The master decides whether an object samples now; only then are the particles gathered,
+// with the step's number density and, on the master, their neighbours.
+void MpsSolver::callFunctionObjectsOnMaster(void (FunctionObject::*call)(const ParticleState&))
+{
+    const parallel::Communicator& comm = parallel_->comm();
+    parallel::Buffer due(1, 0);
+    for (const auto& object : functionObjects_) {
+        if (call != &FunctionObject::execute ||
+            object->dueAfterStep(runTime_.value(), runTime_.timeIndex(), runTime_.deltaT())) {
+            due[0] = 1;
+        }
+    }
+    comm.broadcast(due);
+    if (!due[0]) {
+        return;
+    }
+    const std::string densityField = "numberDensity";
+    gathered_ = parallel_->gathered(particles_, {{densityField, &nStar_}});
+    if (!comm.master()) {
+        return;
+    }
+    const std::vector<scalar> density = gathered_.get<scalar>(densityField);
+    gathered_.erase(densityField);
+    const auto& flags = gathered_.get<label>(freeSurfaceField);
+    const std::vector<std::uint8_t> surface(flags.begin(), flags.end());
+    gatheredList_ = neighboursOnce(gathered_.position(), kernel_.dimension, kernel_.l0, kernel_.maxRadius());
+    const SolverStep step{kernel_, *gatheredList_, density, surface, lastSolve_.iterations,
+                          lastSolve_.converged, removed_, outflow_, models_.get()};
+    const ParticleState state{runTime_.value(), runTime_.timeIndex(), runTime_.deltaT(), gathered_, &step};
+    for (const auto& object : functionObjects_) {
+        (object.get()->*call)(state);
+    }
+}
+
 void MpsSolver::write()
 {
     const auto scope = timers_.measure(TimedStage::output);
+    const bool writes = !parallel_ || parallel_->comm().master();
     runTime_.write([&](const std::string& name) {
         Dictionary uniform("uniform/time");
         uniform.set<scalar>("value", runTime_.value());
@@ -646,11 +823,16 @@ void MpsSolver::write()
             }
         }
         const ControlDict& control = runTime_.control();
-        writeTimeFolder(case_, name, particles_, uniform,
-                        TimeFolderWriteOptions{control.writeFormat, control.writePrecision});
+        if (parallel_) {
+            gathered_ = parallel_->gathered(particles_);
+        }
+        if (writes) {
+            writeTimeFolder(case_, name, parallel_ ? gathered_ : particles_, uniform,
+                            TimeFolderWriteOptions{control.writeFormat, control.writePrecision});
+        }
         callFunctionObjects(&FunctionObject::write);
         log_ << "Writing time " << name << "\n";
-    });
+    }, writes);
 }
 
 void MpsSolver::logStep(scalar speed) const
@@ -662,6 +844,11 @@ void MpsSolver::logStep(scalar speed) const
                   runTime_.value(), runTime_.deltaT(), speed * runTime_.deltaT() / kernel_.l0,
                   lastSolve_.iterations, lastSolve_.residual, freeSurfaceCount_);
     log_ << line;
+    if (parallel_) {
+        std::snprintf(line, sizeof line, "    processes: imbalance %.3g, halo and communication %.3g ms\n",
+                      parallel_->imbalance(), 1e3 * parallel_->comm().max(parallel_->lastStepCommunication()));
+        log_ << line;
+    }
 }
 
 RunSummary MpsSolver::run()
@@ -675,12 +862,16 @@ RunSummary MpsSolver::run()
     startFromCurrentState();
     ProgressLog progress;
     while (runTime_.run()) {
+        prepareStep();
         const scalar speed = courantSpeed();
         runTime_.adjustDeltaT(speed, kernel_.l0);
         ++runTime_;
         advance();
         ++summary.steps;
-        const auto fluidCount = std::count(particles_.type().begin(), particles_.type().end(), fluid);
+        std::int64_t fluidCount = std::count(particles_.type().begin(), particles_.type().end(), fluid);
+        if (parallel_) {
+            fluidCount = parallel_->comm().sum(fluidCount);
+        }
         summary.fluidParticleSteps += static_cast<scalar>(fluidCount);
         {
             const auto scope = timers_.measure(TimedStage::functionObjects);
@@ -714,6 +905,12 @@ void MpsSolver::logSummary(const RunSummary& summary)
     log_ << "Fluid particle-steps: " << summary.fluidParticleSteps << ", "
          << (summary.wallTime > 0 ? summary.fluidParticleSteps / summary.wallTime : 0) << " per second, "
          << perParticleStep << " us per particle-step\n";
+    if (parallel_) {
+        const parallel::Communicator& comm = parallel_->comm();
+        log_ << "Processes: " << comm.size() << ", halo and communication " << comm.max(parallel_->communicationTime())
+             << " s at most (mean " << comm.sum(parallel_->communicationTime()) / comm.size()
+             << " s), wall time " << comm.max(summary.wallTime) << " s at most\n";
+    }
     log_ << "Particles removed (left the domain): " << removed_ << ", of which " << outflow_
          << " through its open faces; pressure solves not converged: " << failures_ << std::endl;
 }

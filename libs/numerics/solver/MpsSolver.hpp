@@ -44,6 +44,7 @@
 #include "numerics/pressure/PressureSolver.hpp"
 #include "numerics/solver/Domain.hpp"
 #include "numerics/solver/MpsSchemes.hpp"
+#include "numerics/solver/ParallelRun.hpp"
 #include "numerics/solver/RunawayLimits.hpp"
 #include "numerics/solver/StageTimers.hpp"
 #include "numerics/walls/WallTreatment.hpp"
@@ -69,7 +70,9 @@ struct RunSummary {
 class MpsSolver {
 public:
     // `functionObjectTypes`: the function object types the run may name (the tool's families).
-    MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObjectTypes, std::ostream& log);
+    // `processes`: the processes of a parallel run (ParallelRun.hpp), or null for one.
+    MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObjectTypes, std::ostream& log,
+              const parallel::Communicator* processes = nullptr);
     ~MpsSolver();
 
     // Runs from the start time to endTime; throws mps::Error on a fatal failure.
@@ -83,6 +86,11 @@ public:
 private:
     void readStartState();
     void checkDomainHoldsFluid() const;
+    // What -parallel cannot run yet, as errors at the lines that ask for it.
+    void checkParallelSupport() const;
+    // Parallel runs, before each step: migration, the halo, and the neighbours the
+    // approach Courant number needs.
+    void prepareStep();
     void logSetup();
     void logSummary(const RunSummary& summary);
     // The speed of the Courant number (courantSpeed of system/controlDict).
@@ -111,12 +119,18 @@ private:
     void check();               // finite values, particles removed, runaway
 
     void checkFinite(const char* stage) const;
+    // Throws `failure` where it is not empty, and on the other processes of a parallel run
+    // an error saying another failed; nothing when no process failed.
+    void failTogether(const std::string& failure) const;
+    // Parallel runs: no particle moved so far in the step that the halo missed a neighbour.
+    void checkHaloMargin() const;
     void removeEscapedParticles();
     void checkRunaway() const;  // fatal when too many particles are lost
     void logStep(scalar speed) const;
     void write();
     // Calls execute or write of every function object with the state of the last step.
     void callFunctionObjects(void (FunctionObject::*call)(const ParticleState&));
+    void callFunctionObjectsOnMaster(void (FunctionObject::*call)(const ParticleState&));
 
     Case case_;
     std::ostream& log_;
@@ -133,7 +147,10 @@ private:
     std::unique_ptr<PressureSolver> pressureSolver_;
     std::unique_ptr<ModelTable> models_;
     std::unique_ptr<NeighbourSearch> search_;
-    std::vector<std::unique_ptr<FunctionObject>> functionObjects_;
+    std::vector<std::unique_ptr<FunctionObject>> functionObjects_;  // on the master only
+    std::unique_ptr<ParallelRun> parallel_;  // null on one process
+    ParticleFields gathered_;                // parallel: all particles, on the master
+    std::optional<NeighbourList> gatheredList_;
     Domain domain_;
 
     ParticleFields particles_;

@@ -1,5 +1,6 @@
 #include "numerics/solver/Threads.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -11,7 +12,7 @@ namespace mps::numerics {
 
 namespace {
 
-bool requestedByOption = false;  // -threads was given: later calls keep its count
+bool chosen = false;  // -threads was given, or the cores were shared: later calls keep the count
 
 } // namespace
 
@@ -21,9 +22,15 @@ void addThreadsOption(Application& app)
                                 "OpenMP threads (default: OMP_NUM_THREADS, else the cores available)");
 }
 
-int configureThreads(const Arguments& args)
+int configureThreads(const Arguments& args, int processesOnMachine)
 {
     if (!args.has("threads")) {
+#ifdef _OPENMP
+        if (processesOnMachine > 1 && std::getenv("OMP_NUM_THREADS") == nullptr) {
+            omp_set_num_threads(std::max(1, omp_get_num_procs() / processesOnMachine));
+            chosen = true;
+        }
+#endif
         return configureThreads();
     }
     const int threads = args.get<int>("threads");
@@ -32,7 +39,7 @@ int configureThreads(const Arguments& args)
     }
 #ifdef _OPENMP
     omp_set_num_threads(threads);
-    requestedByOption = true;
+    chosen = true;
     return omp_get_max_threads();
 #else
     return 1;
@@ -42,7 +49,7 @@ int configureThreads(const Arguments& args)
 int configureThreads()
 {
 #ifdef _OPENMP
-    if (!requestedByOption && std::getenv("OMP_NUM_THREADS") == nullptr) {
+    if (!chosen && std::getenv("OMP_NUM_THREADS") == nullptr) {
         omp_set_num_threads(omp_get_num_procs());  // affinity-aware in libgomp
     }
     return omp_get_max_threads();

@@ -5,7 +5,8 @@
 //     machine's, or what taskset, a container or a batch scheduler gives it), as
 //     DualSPHysics and OpenMP programs do. On a machine whose cores are busy with other
 //     work, ask for fewer: a thread that waits for a descheduled partner at every barrier
-//     once made the l0 = 0.005 m dam break 2.7 times slower (docs/validation.md).
+//     once made the l0 = 0.005 m dam break 2.7 times slower (docs/validation.md). The
+//     processes of a parallel run on one machine share its cores.
 //
 // Usage
 //     mpsSolve -case damBreak -threads 2          // or: OMP_NUM_THREADS=2 mpsSolve ...
@@ -19,8 +20,9 @@ namespace mps::numerics {
 void addThreadsOption(Application& app);
 
 // Sets the thread count from -threads (an Error unless it is at least 1), else as
-// configureThreads(); returns the count in use.
-int configureThreads(const Arguments& args);
+// configureThreads() with the cores shared by `processesOnMachine` processes of a parallel
+// run (two processes on two cores: one thread each); returns the count in use.
+int configureThreads(const Arguments& args, int processesOnMachine = 1);
 
 // Keeps a count set before by -threads; else OMP_NUM_THREADS when set, else the cores
 // available. Returns the count in use.

@@ -1,0 +1,159 @@
+"""mpsSolve -parallel on two processes (mpirun) gives the one-process run's results: the
+hydrostatic and dam-break tutorials at coarse resolution with the pressure solved to 1e-10
+and 1e-11, so that the tolerance's effect is small and can be told from the decomposition's. Every particle is
+written once, in the one-process order; a run continues on another number of processes; bad
+input stops every process with the error at its line. A build without MPI says so."""
+
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+import caseMetrics
+import caseRunner
+import readers
+import variants
+
+HAVE_MPI = os.environ.get("MPS_HAVE_MPI", "1") == "1"
+TIGHT = {"system/mpsSolution": {"tolerance": "1e-10"}}
+RHO_G = 1000 * 9.81
+
+
+def final_time(folder):
+    times = [name for name in os.listdir(folder) if name.replace(".", "", 1).isdigit()]
+    return max(times, key=float)
+
+
+def largest_difference(a, b):
+    return max(abs(x - y) for x, y in zip(a, b))
+
+
+def largest_distance(a, b):
+    return max(math.dist(x, y) for x, y in zip(a, b))
+
+
+@unittest.skipUnless(HAVE_MPI, "this build has no MPI (-DMPS_MPI=OFF)")
+class Parallel(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.scratch = tempfile.mkdtemp(prefix="mps-parallel-")
+        os.environ["MPS_SCRATCH_DIR"] = cls.scratch
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.scratch, ignore_errors=True)
+
+    def assertSameParticles(self, one, two):
+        """The same particles in the same order at the last write: types equal, positions
+        within 1 um."""
+        time = final_time(one)
+        self.assertEqual(time, final_time(two))
+        self.assertEqual(readers.read_field(one, time, "type"), readers.read_field(two, time, "type"))
+        self.assertLess(largest_distance(readers.read_field(one, time, "position"),
+                                         readers.read_field(two, time, "position")), 1e-6)
+
+    def test_hydrostatic_on_two_processes(self):
+        runs = [variants.run("hydrostatic", l0=0.01, end_time=0.3, extra_changes=TIGHT, label="tight",
+                             processes=processes) for processes in (None, 2)]
+        log = readers.read_solver_log(os.path.join(runs[1], "log.mpsSolve"))
+        self.assertEqual(log["removed"], 0)
+        with open(os.path.join(runs[1], "log.mpsSolve")) as stream:
+            text = stream.read()
+        # The log gives the processes' shares and their communication.
+        self.assertIn("Processes: 2, decomposeParDict method recursiveBisection", text)
+        self.assertIn("processes: imbalance", text)
+        self.assertIn("Pressure solver: PETSc CG (BoomerAMG)", text)
+        for name in ("pressure", "bed"):
+            _t, one = readers.sampler_series(runs[0], name, "p")
+            _t, two = readers.sampler_series(runs[1], name, "p")
+            for a, b in zip(one, two):
+                self.assertLess(largest_difference(a, b), 1e-6 * RHO_G * caseMetrics.HYDROSTATIC_DEPTH)
+        self.assertSameParticles(*runs)
+
+    def pressure_difference(self, one, two):
+        """The largest difference of the wall sensors between two runs; a sensor must be dry
+        (NaN) in both or in neither."""
+        _t, first = readers.sampler_series(one, "pressure", "p")
+        _t, second = readers.sampler_series(two, "pressure", "p")
+        largest = 0
+        for a, b in zip(first, second):
+            self.assertEqual([math.isnan(x) for x in a], [math.isnan(y) for y in b])
+            largest = max(largest, largest_difference([x for x in a if not math.isnan(x)],
+                                                      [y for y in b if not math.isnan(y)]))
+        return largest
+
+    def test_dam_break_on_two_processes(self):
+        # To t* = 3.4: the surge has hit the wall (at about 0.49 s) and is rising up it. The
+        # runs on one and two processes are compared with the pressure solved to 1e-10 and
+        # to 1e-11: the difference after the impact (where the flow amplifies any) must
+        # shrink with the tolerance, so it is the solver's tolerance and not a neighbour,
+        # a row or a particle the decomposition lost.
+        differences = {}
+        for tolerance in ("1e-10", "1e-11"):
+            changes = {"system/mpsSolution": {"tolerance": tolerance}}
+            runs = [variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=changes,
+                                 label="tolerance" + tolerance, processes=processes) for processes in (None, 2)]
+            for run in runs:
+                self.assertEqual(readers.read_solver_log(os.path.join(run, "log.mpsSolve"))["removed"], 0)
+            differences[tolerance] = self.pressure_difference(*runs)
+        # Measured: 0.30 Pa and 0.017 Pa (the sensors read up to 3 rho g H, 9000 Pa).
+        self.assertLess(differences["1e-11"], 0.25 * differences["1e-10"])
+        self.assertLess(differences["1e-11"], 1e-5 * RHO_G * 0.3)
+        # The front (crossing the cut between the subdomains) to 1 um.
+        t_one, (front_one, height_one) = readers.sampler_series(runs[0], "front", "surgeFront")
+        t_two, (front_two, height_two) = readers.sampler_series(runs[1], "front", "surgeFront")
+        self.assertEqual(t_one, t_two)
+        self.assertLess(largest_difference(front_one, front_two), 1e-6)
+        self.assertLess(largest_difference(height_one, height_two), 1e-6)
+        self.assertSameParticles(*runs)
+
+    def test_a_run_continues_on_another_number_of_processes(self):
+        # One process to 0.3 s, then two to 0.6 s, against one process all the way.
+        whole = variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=TIGHT, label="tight")
+        folder = variants.run("damBreak", l0=0.02, end_time=0.3, extra_changes=TIGHT, label="tight-restart",
+                              reuse=False)
+        caseRunner.set_entry(os.path.join(folder, "system", "controlDict"), "endTime", "0.6")
+        caseRunner.run_tool(folder, "mpsSolve", processes=2)
+        with open(os.path.join(folder, "log.mpsSolve")) as stream:
+            self.assertIn("Starting from time 0.3", stream.read())
+        self.assertSameParticles(whole, folder)
+
+    def test_bad_input_stops_every_process_at_its_line(self):
+        folder = variants.run("hydrostatic", l0=0.02, end_time=0.01, label="bad-input")
+        def fails(expected):
+            with self.assertRaises(RuntimeError) as caught:
+                caseRunner.run_tool(folder, "mpsSolve", processes=2)
+            self.assertIn(expected, str(caught.exception))
+        written = sorted(os.listdir(folder))
+        decompose = os.path.join(folder, "system", "decomposeParDict")
+        caseRunner.set_entry(decompose, "numberOfSubdomains", "3")
+        fails("numberOfSubdomains is 3, but the run has 2 processes (mpirun -np 3 mpsSolve -parallel)\n"
+              "    file: %s at line 19." % decompose)
+        caseRunner.set_entry(decompose, "numberOfSubdomains", "2")
+        caseRunner.set_entry(decompose, "method", "slabs")
+        fails("unknown decomposition method 'slabs'; valid names: recursiveBisection simple")
+        caseRunner.set_entry(decompose, "method", "recursiveBisection")
+        solution = os.path.join(folder, "system", "mpsSolution")
+        with open(solution) as stream:
+            text = stream.read()
+        with open(solution, "w") as stream:
+            stream.write(text.replace("tolerance", "solver PCG;\n    tolerance", 1))
+        fails("pressure solver PCG (twoLevel) runs on one process; with -parallel use 'solver PETSc;'")
+        # Nothing was written over.
+        self.assertEqual(sorted(os.listdir(folder)), written + ["log.mpsSolve"] * ("log.mpsSolve" not in written))
+
+
+@unittest.skipIf(HAVE_MPI, "this build has MPI")
+class WithoutMpi(unittest.TestCase):
+    def test_parallel_says_this_build_has_no_mpi(self):
+        with tempfile.TemporaryDirectory() as folder:
+            result = subprocess.run(["mpsSolve", "-case", folder, "-parallel"], capture_output=True, text=True,
+                                    env=caseRunner.tool_environment())
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("this build has no MPI (configured with -DMPS_MPI=OFF)", result.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
