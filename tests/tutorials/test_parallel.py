@@ -109,6 +109,32 @@ class Parallel(unittest.TestCase):
         self.assertLess(largest_difference(height_one, height_two), 1e-6)
         self.assertSameParticles(*runs)
 
+    def test_rebalancing_keeps_the_shares_equal(self):
+        # The dam break moves its water from one subdomain into the other: left alone the
+        # larger share grows to 1.27 times the mean by 0.6 s; cut anew whenever it is above
+        # 1.05 at a check (every 20 steps) it stays below 1.1, and the flow is the same.
+        def imbalances(folder):
+            with open(os.path.join(folder, "log.mpsSolve")) as stream:
+                lines = stream.read().splitlines()
+            values = [float(line.split()[2].rstrip(",")) for line in lines if line.startswith("    processes: imbalance")]
+            return values, sum(line.startswith("Rebalancing before step") for line in lines)
+        changes = {"system/mpsSolution": {"tolerance": "1e-11"}}
+        plain = variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=changes, label="tolerance1e-11",
+                             processes=2)
+        self.assertGreater(max(imbalances(plain)[0]), 0.2)
+        rebalance = dict(changes)
+        rebalance["system/decomposeParDict"] = lambda text: text + "rebalance { interval 20; maxImbalance 0.05; }\n"
+        balanced = variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=rebalance, label="rebalanced",
+                                processes=2)
+        values, count = imbalances(balanced)
+        self.assertGreater(count, 0)
+        self.assertLess(max(values), 0.1)
+        one = variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=changes, label="tolerance1e-11")
+        _t, (front_one, _h) = readers.sampler_series(one, "front", "surgeFront")
+        _t, (front_two, _h) = readers.sampler_series(balanced, "front", "surgeFront")
+        self.assertLess(largest_difference(front_one, front_two), 1e-6)
+        self.assertSameParticles(one, balanced)
+
     def test_a_run_continues_on_another_number_of_processes(self):
         # One process to 0.3 s, then two to 0.6 s, against one process all the way.
         whole = variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=TIGHT, label="tight")

@@ -44,7 +44,8 @@ namespace mps::numerics {
 class ModelTable;
 
 // What the solver knows of a step beyond the particles. The neighbour list, number density
-// and free-surface flags are those of the step's predicted positions (the pressure solve's).
+// and free-surface flags are those of the step's predicted positions (the pressure solve's);
+// in a parallel run the list is empty unless an object needsNeighbours().
 struct SolverStep {
     const KernelConstants& kernel;
     const NeighbourList& neighbours;
@@ -104,6 +105,9 @@ public:
     void write(const ParticleState& state);
     // Samples this state: one row in each of the object's files.
     virtual void sample(const ParticleState& state) = 0;
+    // Whether sample() reads the solver's neighbour list (a parallel run finds the list of
+    // the gathered particles only for the objects that do).
+    virtual bool needsNeighbours() const { return false; }
     // Once, when the run ends.
     virtual void end() {}
 

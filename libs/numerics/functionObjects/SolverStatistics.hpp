@@ -53,6 +53,7 @@ public:
     explicit SolverStatistics(const FunctionObjectSetup& setup);
 
     void sample(const ParticleState& state) override;
+    bool needsNeighbours() const override { return true; }  // the closest pair
 
 private:
     Vector g_ = Vector::Zero();

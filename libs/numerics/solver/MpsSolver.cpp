@@ -376,7 +376,11 @@ void MpsSolver::prepareStep()
     if (!parallel_) {
         return;
     }
-    parallel_->redistribute(particles_, runTime_.timeIndex() + 1);
+    const scalar before = parallel_->redistribute(particles_, runTime_.timeIndex() + 1);
+    if (before >= 0) {
+        log_ << "Rebalancing before step " << runTime_.timeIndex() + 1 << ": imbalance " << before << " -> "
+             << parallel_->imbalance() << "\n";
+    }
     search_->rebuildAtNextUpdate();  // the particles are others than the list's
     compactedList_.reset();
     walls_->updateMasks(particles_.type());
@@ -775,10 +779,12 @@ void MpsSolver::callFunctionObjectsOnMaster(void (FunctionObject::*call)(const P
 {
     const parallel::Communicator& comm = parallel_->comm();
     parallel::Buffer due(1, 0);
+    bool neighbours = false;
     for (const auto& object : functionObjects_) {
         if (call != &FunctionObject::execute ||
             object->dueAfterStep(runTime_.value(), runTime_.timeIndex(), runTime_.deltaT())) {
             due[0] = 1;
+            neighbours = neighbours || object->needsNeighbours();
         }
     }
     comm.broadcast(due);
@@ -794,7 +800,8 @@ void MpsSolver::callFunctionObjectsOnMaster(void (FunctionObject::*call)(const P
     gathered_.erase(densityField);
     const auto& flags = gathered_.get<label>(freeSurfaceField);
     const std::vector<std::uint8_t> surface(flags.begin(), flags.end());
-    gatheredList_ = neighboursOnce(gathered_.position(), kernel_.dimension, kernel_.l0, kernel_.maxRadius());
+    gatheredList_ = neighbours ? neighboursOnce(gathered_.position(), kernel_.dimension, kernel_.l0, kernel_.maxRadius())
+                               : NeighbourList{};
     const SolverStep step{kernel_, *gatheredList_, density, surface, lastSolve_.iterations,
                           lastSolve_.converged, removed_, outflow_, models_.get()};
     const ParticleState state{runTime_.value(), runTime_.timeIndex(), runTime_.deltaT(), gathered_, &step};

@@ -37,18 +37,21 @@ void ParallelRun::distribute(ParticleFields& particles, const Bounds& domain)
     counts_ = comm_.allGather(static_cast<std::int64_t>(halo_.owned()));
 }
 
-void ParallelRun::redistribute(ParticleFields& particles, label step)
+scalar ParallelRun::redistribute(ParticleFields& particles, label step)
 {
     lastStep_ = 0;
     const Clock clock(*this);
     halo_.drop(particles);
+    scalar before = -1;
     if (settings_.rebalanceInterval > 0 && step % settings_.rebalanceInterval == 0 &&
         imbalance() > settings_.maxImbalance) {
+        before = imbalance();
         rebalance(particles);
     }
     parallel::migrate(particles, decomposition_, comm_);
     halo_.build(particles, decomposition_, haloWidth_, comm_);
     counts_ = comm_.allGather(static_cast<std::int64_t>(halo_.owned()));
+    return before;
 }
 
 // The master cuts all positions anew and sends the boxes to every process.

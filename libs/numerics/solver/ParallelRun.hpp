@@ -45,8 +45,9 @@ public:
     // numbers the particles in their order. `domain`: the solver's, for method simple.
     void distribute(ParticleFields& particles, const Bounds& domain);
     // Before a step: the halo dropped, the subdomains cut anew when rebalancing is due,
-    // particles migrated to their subdomains, the halo built.
-    void redistribute(ParticleFields& particles, label step);
+    // particles migrated to their subdomains, the halo built. Returns the imbalance before
+    // a rebalancing, or a negative number when there was none.
+    scalar redistribute(ParticleFields& particles, label step);
     // Removes the halo copies; the particles are this process's own again.
     void dropHalo(ParticleFields& particles) const { halo_.drop(particles); }
     bool hasHalo(const ParticleFields& particles) const { return particles.size() > halo_.owned(); }
