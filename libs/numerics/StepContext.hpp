@@ -9,6 +9,10 @@
 #include "core/Types.hpp"
 #include "numerics/neighbours/NeighbourList.hpp"
 #include "numerics/operators/KernelConstants.hpp"
+#include "parallel/Communicator.hpp"
+
+#include <algorithm>
+#include <limits>
 
 namespace mps::numerics {
 
@@ -20,6 +24,14 @@ struct StepContext {
     scalar deltaT = 0;
     label step = 0;   // the index of the step being taken
     scalar rho = 0;
+    // A parallel run (solver/ParallelRun.hpp): this process owns the first `owned`
+    // particles, the others are halo copies of other processes' particles, and a sum over
+    // the particles (a body's force) adds the own ones and reduces over `processes`. On one
+    // process every particle is its own and `processes` is null.
+    const parallel::Communicator* processes = nullptr;
+    std::size_t owned = std::numeric_limits<std::size_t>::max();
+
+    std::size_t ownedCount() const { return std::min(owned, particles.size()); }
 };
 
 } // namespace mps::numerics

@@ -13,6 +13,7 @@
 //     auto received = comm.exchange(buffers);   // buffers[r]: the bytes for rank r
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ public:
     bool master() const { return rank_ == 0; }
 
     double sum(double value) const;
+    // Each value summed over the processes, in place.
+    void sum(std::span<double> values) const;
     std::int64_t sum(std::int64_t value) const;
     double max(double value) const;
     bool any(bool value) const;
@@ -43,6 +46,8 @@ public:
     // Sends buffers[r] to rank r (buffers has size() entries; the own one is moved across
     // without MPI) and returns what each rank sent to this one, by rank.
     std::vector<Buffer> exchange(std::vector<Buffer> buffers) const;
+    // Every rank's buffer on every rank, by rank.
+    std::vector<Buffer> allGather(const Buffer& buffer) const;
     // The master gets every rank's buffer, by rank; the others get an empty list.
     std::vector<Buffer> gatherToMaster(Buffer buffer) const;
     // The master's buffer on every rank.

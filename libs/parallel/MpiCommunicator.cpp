@@ -97,6 +97,34 @@ double Communicator::sum(double value) const
     return result;
 }
 
+void Communicator::sum(std::span<double> values) const
+{
+    if (size_ > 1 && !values.empty()) {
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                      comm(handle_));
+    }
+}
+
+std::vector<Buffer> Communicator::allGather(const Buffer& buffer) const
+{
+    std::vector<Buffer> all(static_cast<std::size_t>(size_));
+    if (size_ == 1) {
+        all[0] = buffer;
+        return all;
+    }
+    const std::vector<std::int64_t> sizes = allGather(static_cast<std::int64_t>(buffer.size()));
+    std::vector<int> counts(sizes.begin(), sizes.end());
+    std::vector<int> offsets(counts.size(), 0);
+    std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
+    Buffer joined(static_cast<std::size_t>(offsets.back() + counts.back()));
+    MPI_Allgatherv(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, joined.data(), counts.data(),
+                   offsets.data(), MPI_BYTE, comm(handle_));
+    for (std::size_t r = 0; r < all.size(); ++r) {
+        all[r].assign(joined.begin() + offsets[r], joined.begin() + offsets[r] + counts[r]);
+    }
+    return all;
+}
+
 std::int64_t Communicator::sum(std::int64_t value) const
 {
     if (size_ == 1) {

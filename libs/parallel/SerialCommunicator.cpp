@@ -41,6 +41,8 @@ const void* Communicator::mpiHandle() const
 }
 
 double Communicator::sum(double value) const { return value; }
+void Communicator::sum(std::span<double>) const {}
+std::vector<Buffer> Communicator::allGather(const Buffer& buffer) const { return {buffer}; }
 std::int64_t Communicator::sum(std::int64_t value) const { return value; }
 double Communicator::max(double value) const { return value; }
 bool Communicator::any(bool value) const { return value; }

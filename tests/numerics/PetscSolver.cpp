@@ -58,7 +58,7 @@ TEST_CASE("PETSc's conjugate gradients give CHOLMOD's pressure with each precond
     const test::Column column(30, 30);
     const PressureSystem system = column.assemble("dummyParticles");
     const DenseVector direct = directSolution("CHOLMOD", system);
-    for (const std::string preconditioner : {"BoomerAMG", "GAMG", "jacobi", "none"}) {
+    for (const std::string preconditioner : {"BoomerAMG", "GAMG", "jacobi", "none", "twoLevel"}) {
         const auto solver =
             makeSolver("solver PETSc; preconditioner " + preconditioner + "; tolerance 1e-12; maxIter 5000;");
         CHECK(solver->description() == "PETSc CG (" + preconditioner + ")");
@@ -69,6 +69,12 @@ TEST_CASE("PETSc's conjugate gradients give CHOLMOD's pressure with each precond
         CHECK((x - direct).norm() <= 1e-8 * direct.norm());
         if (preconditioner == "BoomerAMG" || preconditioner == "GAMG") {
             CHECK(result.iterations <= 40);  // multigrid: tens, where jacobi takes hundreds
+        }
+        if (preconditioner == "twoLevel") {
+            // The same aggregates and coarse problem as PCG's own two-level preconditioner.
+            const auto own = makeSolver("solver PCG; preconditioner twoLevel; tolerance 1e-12; maxIter 5000;");
+            DenseVector y = DenseVector::Zero(direct.size());
+            CHECK(std::abs(result.iterations - solveWith(*own, system, y, 1e-12).iterations) <= 2);
         }
     }
     // BoomerAMG by default.
@@ -191,12 +197,7 @@ TEST_CASE("an unknown PETSc preconditioner names its file, line and the valid on
     const Dictionary& pressure = dict.subDict("pressure");
     CHECK_THROWS_WITH(PressureSolver::New(pressure, PressureSolverSettings::read(pressure)),
                       "mpsSolution:4: keyword 'preconditioner' in dictionary 'mpsSolution.pressure': unknown PETSc "
-                      "preconditioner 'gamg'; valid names: BoomerAMG GAMG jacobi none; did you mean 'GAMG'?");
-    // A preconditioner of our own conjugate gradients is not PETSc's.
-    const Dictionary twoLevel = Dictionary::parse("solver PETSc; preconditioner twoLevel;", "pressure");
-    CHECK_THROWS_WITH(PressureSolver::New(twoLevel, {}),
-                      Catch::Contains("unknown PETSc preconditioner 'twoLevel'; valid names: BoomerAMG GAMG jacobi "
-                                      "none"));
+                      "preconditioner 'gamg'; valid names: BoomerAMG GAMG jacobi none twoLevel; did you mean 'GAMG'?");
 }
 
 #else

@@ -183,10 +183,13 @@ TEST_CASE("the distributed PETSc solve gives every rank the serial solution on i
     const Communicator& comm = Communicator::world();
     const std::string matrix = GENERATE(as<std::string>{}, "laplacian", "dummyParticles", "neumann");
     const bool blocks = GENERATE(true, false);
-    const std::string preconditioner = GENERATE(as<std::string>{}, "BoomerAMG", "GAMG", "jacobi");
+    const std::string preconditioner = GENERATE(as<std::string>{}, "BoomerAMG", "GAMG", "jacobi", "twoLevel");
     CAPTURE(comm.rank(), comm.size(), matrix, blocks, preconditioner);
 
     const bool symmetric = matrix != "neumann";
+    if (preconditioner == "twoLevel" && !symmetric) {
+        return;  // a preconditioner for conjugate gradients, on the symmetric matrix only
+    }
     const System whole = matrix == "laplacian" ? laplacian(24) : pressureColumn(matrix);
     DenseVector serial = DenseVector::Zero(whole.b.size());
     REQUIRE(makeSolver(symmetric ? "solver CHOLMOD;" : "solver UMFPACK;", symmetric)

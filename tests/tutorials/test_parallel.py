@@ -34,6 +34,12 @@ def largest_distance(a, b):
     return max(math.dist(x, y) for x, y in zip(a, b))
 
 
+def position_difference(one, two):
+    """How far apart the same particle is in two runs at the last write, at most."""
+    time = final_time(one)
+    return largest_distance(readers.read_field(one, time, "position"), readers.read_field(two, time, "position"))
+
+
 @unittest.skipUnless(HAVE_MPI, "this build has no MPI (-DMPS_MPI=OFF)")
 class Parallel(unittest.TestCase):
     @classmethod
@@ -45,14 +51,13 @@ class Parallel(unittest.TestCase):
     def tearDownClass(cls):
         shutil.rmtree(cls.scratch, ignore_errors=True)
 
-    def assertSameParticles(self, one, two):
+    def assertSameParticles(self, one, two, within=1e-6):
         """The same particles in the same order at the last write: types equal, positions
-        within 1 um."""
+        within `within` (1 um)."""
         time = final_time(one)
         self.assertEqual(time, final_time(two))
         self.assertEqual(readers.read_field(one, time, "type"), readers.read_field(two, time, "type"))
-        self.assertLess(largest_distance(readers.read_field(one, time, "position"),
-                                         readers.read_field(two, time, "position")), 1e-6)
+        self.assertLess(position_difference(one, two), within)
 
     def test_hydrostatic_on_two_processes(self):
         runs = [variants.run("hydrostatic", l0=0.01, end_time=0.3, extra_changes=TIGHT, label="tight",
@@ -109,6 +114,31 @@ class Parallel(unittest.TestCase):
         self.assertLess(largest_difference(height_one, height_two), 1e-6)
         self.assertSameParticles(*runs)
 
+    def test_neumann_walls_on_two_processes(self):
+        # The paper's wall condition: a wall takes its partner's pressure, and a partner
+        # across the cut is another process's. Before the impact the runs on one and two
+        # processes agree to the digits written; after it (where rounding grows) the
+        # pressures and the particles differ by no more than twice what the tolerance moves
+        # a one-process run (1e-10 against 1e-11; measured: 1.5 Pa and 2.2 Pa). One process
+        # solves with PETSc's BiCGSTAB too.
+        def run(tolerance, processes):
+            changes = {"system/mpsSchemes": lambda text: text + "wallBoundary neumann;\n",
+                       "system/mpsSolution": {"tolerance": tolerance}}
+            if not processes:
+                changes["system/mpsSolution"] = [changes["system/mpsSolution"],
+                                                 lambda text: text.replace("tolerance", "solver PETSc;\n    tolerance", 1)]
+            return variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=changes,
+                                label="neumann" + tolerance, processes=processes)
+        one, coarser, two = run("1e-11", None), run("1e-10", None), run("1e-11", 2)
+        with open(os.path.join(two, "log.mpsSolve")) as stream:
+            self.assertIn("Pressure solver: PETSc BiCGSTAB (BoomerAMG)", stream.read())
+        tolerance_effect = self.pressure_difference(one, coarser)
+        self.assertLess(self.pressure_difference(one, two), 2 * tolerance_effect)
+        _t, (front_one, _h) = readers.sampler_series(one, "front", "surgeFront")
+        _t, (front_two, _h) = readers.sampler_series(two, "front", "surgeFront")
+        self.assertLess(largest_difference(front_one, front_two), 1e-6)
+        self.assertSameParticles(one, two, within=2 * position_difference(one, coarser))
+
     def test_rebalancing_keeps_the_shares_equal(self):
         # The dam break moves its water from one subdomain into the other: left alone the
         # larger share grows to 1.27 times the mean by 0.6 s; cut anew whenever it is above
@@ -134,6 +164,19 @@ class Parallel(unittest.TestCase):
         _t, (front_two, _h) = readers.sampler_series(balanced, "front", "surgeFront")
         self.assertLess(largest_difference(front_one, front_two), 1e-6)
         self.assertSameParticles(one, balanced)
+
+    def test_floating_box_on_two_processes(self):
+        # The floating box, its particles on both processes (the cut runs through it): its
+        # force sums over both, and its motion is the one-process run's. l0 = 0.02 to 0.2 s.
+        changes = {"system/mpsSolution": {"tolerance": "1e-11"}}
+        runs = [variants.run("floatingBox", l0=0.02, end_time=0.2, extra_changes=changes, label="tolerance1e-11",
+                             processes=processes) for processes in (None, 2)]
+        one, two = (readers.rigid_body_state(run, "bodies", "box") for run in runs)
+        self.assertEqual(one["t"], two["t"])
+        weight = max(abs(f[1]) for f in one["force"])
+        for key, bound in (("centre", 1e-9), ("U", 1e-8), ("force", 1e-6 * weight)):
+            self.assertLess(max(math.dist(a, b) for a, b in zip(one[key], two[key])), bound, key)
+        self.assertSameParticles(*runs)
 
     def test_a_run_continues_on_another_number_of_processes(self):
         # One process to 0.3 s, then two to 0.6 s, against one process all the way.

@@ -1,6 +1,7 @@
 #include "numerics/models/RigidBodies.hpp"
 
 #include "core/Selector.hpp"
+#include "parallel/ParticleRows.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -90,8 +91,10 @@ std::int64_t RigidBodies::cellKey(const Vector& reference, const Eigen::Vector3i
     return key;
 }
 
-void RigidBodies::setReferencePositions(ParticleFields& particles, scalar startTime)
+void RigidBodies::setReferencePositions(const StepContext& context)
 {
+    ParticleFields& particles = context.particles;
+    const scalar startTime = context.time;
     if (!particles.has(shapeField)) {
         throw Error("rigidBodies finds its bodies by the particles' 'shape' field, which mpsGenerate writes; "
                     "the start's time folder has none");
@@ -120,13 +123,31 @@ void RigidBodies::setReferencePositions(ParticleFields& particles, scalar startT
             }
         }
     }
+    // Every body's particles, of all processes in a parallel run: its mass and its surface
+    // are the whole body's.
     const auto& reference = particles.get<Vector>(referenceField);
     std::vector<std::vector<Vector>> members(bodies_.size());
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    for (std::size_t i = 0; i < context.ownedCount(); ++i) {
         const int b = bodyOf(types[i], shapes[i]);
         if (b >= 0) {
             members[static_cast<std::size_t>(b)].push_back(reference[i]);
-            bodies_[static_cast<std::size_t>(b)].cells.insert(cellKey(reference[i], Eigen::Vector3i::Zero()));
+        }
+    }
+    if (context.processes) {
+        for (auto& body : members) {
+            parallel::Buffer mine;
+            parallel::appendBytes(mine, std::span<const Vector>(body));
+            body.clear();
+            for (const parallel::Buffer& part : context.processes->allGather(mine)) {
+                std::vector<Vector> theirs(part.size() / sizeof(Vector));
+                parallel::BufferReader(part).read(std::span<Vector>(theirs));
+                body.insert(body.end(), theirs.begin(), theirs.end());
+            }
+        }
+    }
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        for (const Vector& r : members[b]) {
+            bodies_[b].cells.insert(cellKey(r, Eigen::Vector3i::Zero()));
         }
     }
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -143,7 +164,7 @@ void RigidBodies::move(StepContext& context, std::span<Vector> wallAcceleration)
 {
     ParticleFields& particles = context.particles;
     if (!referenceChecked_) {
-        setReferencePositions(particles, context.time);
+        setReferencePositions(context);
         referenceChecked_ = true;
     }
     std::vector<RigidMotionState> prescribed(bodies_.size());
@@ -187,7 +208,7 @@ void RigidBodies::pressureForce(const Body& body, const Vector& centre, const Ei
     force.setZero();
     moment.setZero();
     const int self = static_cast<int>(&body - bodies_.data());
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    for (std::size_t i = 0; i < context.ownedCount(); ++i) {
         if (bodyOf(types[i], shapes[i]) != self || p[i] == 0) {
             continue;  // another body's, or dry
         }
@@ -232,7 +253,7 @@ void RigidBodies::addViscousForce(const Body& body, const Vector& centre, const 
     const auto& shapes = particles.get<label>(shapeField);
     const auto& x = particles.position();
     const int self = static_cast<int>(&body - bodies_.data());
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    for (std::size_t i = 0; i < context.ownedCount(); ++i) {
         if (bodyOf(types[i], shapes[i]) == self) {
             force += viscous[i];
             moment += (x[i] - centre).cross(viscous[i]);
@@ -252,7 +273,6 @@ void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::sp
             pressureForce(body, at.centre, at.orientation.toRotationMatrix(), context, bodyForce, wallAcceleration,
                           body.force, body.moment);
             addViscousForce(body, at.centre, context, body.force, body.moment);
-            body.floating->advance(body.force, body.moment, bodyForce, context.rho, context.deltaT);
         } else {
             const RigidMotionState at = body.motion->at(context.time + context.deltaT);
             pressureForce(body, at.origin + at.displacement, at.rotation, context, bodyForce, wallAcceleration,
@@ -260,8 +280,26 @@ void RigidBodies::respond(StepContext& context, const Vector& bodyForce, std::sp
             addViscousForce(body, at.origin + at.displacement, context, body.force, body.moment);
         }
     }
+    if (context.processes) {
+        // Each process summed its own particles: the body's force is the sum over all.
+        std::vector<double> sums;
+        for (const Body& body : bodies_) {
+            sums.insert(sums.end(), body.force.data(), body.force.data() + 3);
+            sums.insert(sums.end(), body.moment.data(), body.moment.data() + 3);
+        }
+        context.processes->sum(sums);
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+            bodies_[b].force = Vector(sums[6 * b], sums[6 * b + 1], sums[6 * b + 2]);
+            bodies_[b].moment = Vector(sums[6 * b + 3], sums[6 * b + 4], sums[6 * b + 5]);
+        }
+    }
     if (!floating) {
         return;
+    }
+    for (Body& body : bodies_) {
+        if (body.floating) {
+            body.floating->advance(body.force, body.moment, bodyForce, context.rho, context.deltaT);
+        }
     }
     forEachBodyParticle(particles, [&](std::size_t, std::size_t b, const Vector& reference, Vector& x, Vector& u) {
         if (const auto& body = bodies_[b].floating) {

@@ -103,7 +103,7 @@ public:
 private:
     // Registers position0 where the start's time folder has none, and sets up the
     // floating bodies from their reference particles.
-    void setReferencePositions(ParticleFields& particles, scalar startTime);
+    void setReferencePositions(const StepContext& context);
     // Calls visit(i, b, position0_i, x_i, u_i) for every particle i of a body b.
     template <class Visit> void forEachBodyParticle(ParticleFields& particles, Visit visit) const;
     // The body a particle belongs to, or -1.

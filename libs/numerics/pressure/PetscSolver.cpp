@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/Selector.hpp"
+#include "numerics/pressure/DistributedTwoLevel.hpp"
 #include "parallel/Communicator.hpp"
 
 #include <HYPRE_utilities.h>
@@ -136,6 +137,7 @@ const Selector<Preconditioner>& preconditioners()
         {"GAMG", Preconditioner::gamg},
         {"jacobi", Preconditioner::jacobi},
         {"none", Preconditioner::none},
+        {"twoLevel", Preconditioner::twoLevel},
     });
     return table;
 }
@@ -186,6 +188,39 @@ const MPI_Comm& mpiComm(const parallel::Communicator& communicator)
     return *static_cast<const MPI_Comm*>(communicator.mpiHandle());
 }
 
+// PCSHELL's application of the two-level preconditioner: PETSc's vectors hold this
+// process's rows in global order, the preconditioner its unknowns in local order.
+struct TwoLevelShell {
+    const DistributedTwoLevel* preconditioner = nullptr;
+    std::vector<PetscInt> petscIndex;  // per own local unknown: its place in PETSc's vectors
+    std::vector<scalar> r, z;
+};
+
+PetscErrorCode applyTwoLevel(PC pc, Vec in, Vec out)
+{
+    TwoLevelShell* shell = nullptr;
+    PetscErrorCode code = PCShellGetContext(pc, &shell);
+    if (code) {
+        return code;
+    }
+    const PetscScalar* r = nullptr;
+    PetscScalar* z = nullptr;
+    if ((code = VecGetArrayRead(in, &r)) || (code = VecGetArray(out, &z))) {
+        return code;
+    }
+    for (std::size_t i = 0; i < shell->petscIndex.size(); ++i) {
+        shell->r[i] = r[shell->petscIndex[i]];
+    }
+    shell->preconditioner->apply(shell->r.data(), shell->z.data());
+    for (std::size_t i = 0; i < shell->petscIndex.size(); ++i) {
+        z[shell->petscIndex[i]] = shell->z[i];
+    }
+    if ((code = VecRestoreArrayRead(in, &r)) || (code = VecRestoreArray(out, &z))) {
+        return code;
+    }
+    return 0;
+}
+
 // Every process throws when one finds its share inconsistent: a process that threw alone
 // would leave the others waiting in the solve's collective calls.
 void checkTogether(const parallel::Communicator& communicator, const std::string& problem)
@@ -200,7 +235,8 @@ void checkTogether(const parallel::Communicator& communicator, const std::string
 
 PetscSolver::PetscSolver(const Dictionary& pressure, const PressureSolverSettings& settings, bool symmetricMatrix)
     : settings_(settings), symmetric_(symmetricMatrix),
-      preconditioner_(preconditioners().select(pressure, "preconditioner", "BoomerAMG"))
+      preconditioner_(preconditioners().select(pressure, "preconditioner", "BoomerAMG")),
+      twoLevel_(settings.aggregateDepth)
 {
     description_ = std::string("PETSc ") + (symmetric_ ? "CG" : "BiCGSTAB") + " (" +
                    preconditioners().nameOf(preconditioner_) + ")";
@@ -379,6 +415,7 @@ SolveResult PetscSolver::solve(const parallel::Communicator& communicator, const
     check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
     PC pc = nullptr;
     check(KSPGetPC(ksp, &pc), "KSPGetPC");
+    TwoLevelShell twoLevelShell;  // outlives the solve
     switch (preconditioner_) {
     case Preconditioner::boomerAMG:
         // hypre's error flag is global and sticky, and PETSc takes it for the result of each
@@ -396,6 +433,25 @@ SolveResult PetscSolver::solve(const parallel::Communicator& communicator, const
         break;
     case Preconditioner::none:
         check(PCSetType(pc, PCNONE), "PCSetType");
+        break;
+    case Preconditioner::twoLevel:
+        twoLevelShell.preconditioner = &twoLevel_;
+        twoLevelShell.petscIndex.resize(ownedRows);
+        for (std::size_t i = 0; i < ownedRows; ++i) {
+            twoLevelShell.petscIndex[i] = static_cast<PetscInt>(globalOf(static_cast<Eigen::Index>(i)) - first);
+        }
+        twoLevelShell.r.resize(ownedRows);
+        twoLevelShell.z.resize(ownedRows);
+        if (globalIndex) {
+            twoLevel_.setUp(communicator, A, ownedRows, globalIndex, localUnknowns);
+        } else {
+            std::vector<std::int64_t> identity(localUnknowns);
+            std::iota(identity.begin(), identity.end(), std::int64_t{0});
+            twoLevel_.setUp(communicator, A, ownedRows, identity.data(), localUnknowns);
+        }
+        check(PCSetType(pc, PCSHELL), "PCSetType");
+        check(PCShellSetContext(pc, &twoLevelShell), "PCShellSetContext");
+        check(PCShellSetApply(pc, applyTwoLevel), "PCShellSetApply");
         break;
     }
     check(KSPSetFromOptions(ksp), "KSPSetFromOptions");

@@ -31,6 +31,7 @@
 //         maxIter         1000;
 //     }
 
+#include "numerics/pressure/DistributedTwoLevel.hpp"
 #include "numerics/pressure/PressureSolver.hpp"
 
 #include <cstdint>
@@ -40,7 +41,7 @@ namespace mps::numerics {
 
 class PetscSolver final : public PressureSolver {
 public:
-    enum class Preconditioner { boomerAMG, gamg, jacobi, none };
+    enum class Preconditioner { boomerAMG, gamg, jacobi, none, twoLevel };
 
     // The `preconditioner` of the `pressure` dictionary (BoomerAMG when absent); an unknown
     // name is an Error at its line naming the valid ones. CG when symmetricMatrix, else
@@ -65,6 +66,7 @@ private:
     bool symmetric_;
     Preconditioner preconditioner_;
     std::string description_;
+    DistributedTwoLevel twoLevel_;
 };
 
 } // namespace mps::numerics

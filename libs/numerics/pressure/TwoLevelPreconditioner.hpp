@@ -10,7 +10,7 @@
 //     iteration; the coarse problem solves them at once, so the iterations grow with the
 //     aggregate's width instead of the domain's.
 //
-//     The aggregates are grown from the matrix graph alone (greedy, breadth first, to
+//     The aggregates are grown from the matrix graph alone (Aggregation.hpp, to
 //     `aggregateDepth` neighbour hops from a seed), so the preconditioner needs no
 //     positions and follows the free surface wherever it goes. Each thread aggregates its own
 //     range of unknowns, so the aggregates depend on the thread count (as the reductions'
@@ -26,6 +26,7 @@
 //
 // Usage: `preconditioner twoLevel;` with the PCG solver; `aggregateDepth` (default 2).
 
+#include "numerics/pressure/Aggregation.hpp"
 #include "numerics/pressure/ConjugateGradient.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -43,19 +44,16 @@ public:
     scalar applyAndDot(const DenseVector& r, DenseVector& z) const override;
 
     // The aggregate of each unknown after setUp (for tests).
-    const std::vector<int>& aggregates() const { return aggregateOf_; }
+    const std::vector<int>& aggregates() const { return aggregates_.of; }
 
 private:
     using CoarseMatrix = Eigen::SparseMatrix<scalar, Eigen::ColMajor, int>;
 
-    void aggregate(const SparseMatrix& A);
     bool factoriseCoarse(const SparseMatrix& A);
 
     int depth_;
     DenseVector inverseDiagonal_;
-    std::vector<int> aggregateOf_;
-    std::vector<int> members_;      // the unknowns, aggregate by aggregate
-    std::vector<int> memberStart_;  // aggregate a: members_[memberStart_[a], memberStart_[a + 1])
+    Aggregates aggregates_;
     bool coarse_ = false;  // false when E could not be factorised: the diagonal alone
     Eigen::SimplicialLLT<CoarseMatrix> coarseSolver_;
     mutable DenseVector coarseResidual_;

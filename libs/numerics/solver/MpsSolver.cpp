@@ -144,7 +144,6 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
     search_ = schemes_.neighbourSearch(searchSettings);
 
     if (processes) {
-        checkParallelSupport();
         if (!pressureSolver_->distributed()) {
             throw pressure.error("solver", "pressure solver " + pressureSolver_->description() +
                                                " runs on one process; with -parallel use 'solver PETSc;' (the "
@@ -152,8 +151,12 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
         }
         // The halo reaches past the support radius by the search's skin, and by at least l0
         // for what the particles move in a step (check() makes sure they do not move more).
+        // A Neumann wall takes its pressure from its nearest fluid particle and its normal
+        // from its own neighbours: the copies the own rows see need their whole
+        // neighbourhood too, so then the halo reaches twice the radius.
+        const scalar reach = (walls_->symmetricMatrix() ? 1 : 2) * kernel_.maxRadius();
         parallel_ = std::make_unique<ParallelRun>(case_, *processes, lattice_.dimension,
-                                                  kernel_.maxRadius() + std::max(searchSettings.skin, lattice_.l0));
+                                                  reach + std::max(searchSettings.skin, lattice_.l0));
         parallel_->distribute(particles_, domain_.bounds);
     }
     // Only the master writes, so only it samples.
@@ -180,20 +183,6 @@ void MpsSolver::checkDomainHoldsFluid() const
               << kernel_.dimension << " dimensions";
             throw case_.readSystem("mpsSchemes").subDict("domain").error("max", s.str());
         }
-    }
-}
-
-void MpsSolver::checkParallelSupport() const
-{
-    if (!walls_->symmetricMatrix()) {
-        throw case_.readSystem("mpsSchemes").error("wallBoundary",
-            "mpsSolve -parallel does not run the Neumann walls yet (each wall takes its pressure from a fluid "
-            "partner that may be another process's); use 'wallBoundary dummyParticles;', the default");
-    }
-    if (models_->has("rigidBodies")) {
-        throw case_.readConstant("mpsModels").error("models",
-            "mpsSolve -parallel does not run the model rigidBodies yet (a body's force sums over the "
-            "processes); run this case on one process");
     }
 }
 
@@ -354,8 +343,13 @@ const NeighbourList& MpsSolver::currentNeighbours() const
 
 StepContext MpsSolver::stepContext(const NeighbourList& neighbours)
 {
-    return StepContext{kernel_,           particles_,           neighbours, runTime_.oldValue(),
-                       runTime_.deltaT(), runTime_.timeIndex(), rho_};
+    StepContext context{kernel_,           particles_,           neighbours, runTime_.oldValue(),
+                        runTime_.deltaT(), runTime_.timeIndex(), rho_};
+    if (parallel_) {
+        context.processes = &parallel_->comm();
+        context.owned = parallel_->owned();
+    }
+    return context;
 }
 
 void MpsSolver::startFromCurrentState()
@@ -381,13 +375,12 @@ void MpsSolver::prepareStep()
         log_ << "Rebalancing before step " << runTime_.timeIndex() + 1 << ": imbalance " << before << " -> "
              << parallel_->imbalance() << "\n";
     }
-    search_->rebuildAtNextUpdate();  // the particles are others than the list's
+    // The list of the new particle set: the approach Courant number and the stages before
+    // the predicted positions' search read it.
+    search_->rebuildAtNextUpdate();
+    search_->update(particles_.position());
     compactedList_.reset();
     walls_->updateMasks(particles_.type());
-    const ControlDict& control = runTime_.control();
-    if (control.adjustTimeStep && control.courantSpeed == ControlDict::CourantSpeed::approach) {
-        search_->update(particles_.position());
-    }
 }
 
 void MpsSolver::advance()
@@ -543,13 +536,21 @@ void MpsSolver::solvePressure()
             lastSolve_ = pressureSolver_->solve(system_.matrix, system_.source, solution_);
         }
         system_.scatter(solution_, particles_.p());
+        if (parallel_) {
+            parallel_->update(particles_.p());
+            if (!walls_->symmetricMatrix()) {
+                // A Neumann wall's partner may be a copy, whose pressure the solve did not
+                // give here: the walls again from their partners' pressures as solved, then
+                // the copies of the walls from their owners.
+                solution_ = system_.gather(particles_.p());
+                system_.scatter(solution_, particles_.p());
+                parallel_->update(particles_.p());
+            }
+        }
         if (schemes_.clampNegativePressure) {
             for (scalar& p : particles_.p()) {
                 p = std::max(p, scalar(0));
             }
-        }
-        if (parallel_) {
-            parallel_->update(particles_.p());
         }
     }
     if (lastSolve_.converged) {
@@ -667,7 +668,7 @@ void MpsSolver::checkHaloMargin() const
         moved = std::max(moved, (x[i] - startPositions_[i]).norm());
     }
     moved = parallel_->comm().max(moved);
-    const scalar margin = parallel_->haloWidth() - kernel_.maxRadius();
+    const scalar margin = parallel_->haloWidth() - (walls_->symmetricMatrix() ? 1 : 2) * kernel_.maxRadius();
     if (moved > 0.5 * margin) {
         std::ostringstream s;
         s << "time " << runTime_.value() << ", step " << runTime_.timeIndex() << ": a particle moved "

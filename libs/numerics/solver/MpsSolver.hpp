@@ -12,6 +12,10 @@
 //          with the walls of the case's wall treatment (walls/WallTreatment.hpp)
 //       5. correction: u^(n+1) = u* - dt <grad p>/rho, r^(n+1) = r^n + dt u^(n+1)
 //       6. shifting models on positions; particles outside the domain are removed
+//     With several processes (mpsSolve -parallel, solver/ParallelRun.hpp) each runs these
+//     stages on the particles of its subdomain and halo copies of its neighbours', which
+//     are updated after each stage that changes what a neighbour reads; the pressure
+//     equation is one system over all, and the master gathers, samples and writes.
 //     Every step is checked (non-finite values, pressure solves that do not converge)
 //     before anything is written, so a failing run never leaves a bad time folder. The
 //     clock, the time step and the write decisions are core/Time.hpp's.
@@ -86,10 +90,8 @@ public:
 private:
     void readStartState();
     void checkDomainHoldsFluid() const;
-    // What -parallel cannot run yet, as errors at the lines that ask for it.
-    void checkParallelSupport() const;
-    // Parallel runs, before each step: migration, the halo, and the neighbours the
-    // approach Courant number needs.
+    // Parallel runs, before each step: migration, the halo, and the neighbours of the
+    // particles with their copies.
     void prepareStep();
     void logSetup();
     void logSummary(const RunSummary& summary);

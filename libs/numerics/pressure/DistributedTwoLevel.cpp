@@ -1,0 +1,168 @@
+#include "numerics/pressure/DistributedTwoLevel.hpp"
+
+#include "parallel/ParticleRows.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace mps::numerics {
+
+namespace {
+
+// Every process's values of `mine`, by rank, one after another.
+template <class T> std::vector<T> allGathered(const parallel::Communicator& comm, const std::vector<T>& mine)
+{
+    parallel::Buffer buffer;
+    parallel::appendBytes(buffer, std::span<const T>(mine));
+    std::vector<T> all;
+    for (const parallel::Buffer& part : comm.allGather(buffer)) {
+        std::vector<T> theirs(part.size() / sizeof(T));
+        parallel::BufferReader(part).read(std::span<T>(theirs));
+        all.insert(all.end(), theirs.begin(), theirs.end());
+    }
+    return all;
+}
+
+struct CoarseEntry {
+    int row;
+    int column;
+    scalar value;
+};
+
+} // namespace
+
+bool DistributedTwoLevel::setUp(const parallel::Communicator& comm, const SparseMatrix& A, std::size_t ownedRows,
+                                const std::int64_t* globalIndex, std::size_t localUnknowns)
+{
+    comm_ = &comm;
+    const auto own = static_cast<int>(ownedRows);
+    inverseDiagonal_.assign(ownedRows, 0);
+    for (int i = 0; i < own; ++i) {
+        const scalar diagonal = -A.coeff(i, i);
+        if (!(diagonal > 0)) {
+            return false;
+        }
+        inverseDiagonal_[static_cast<std::size_t>(i)] = 1 / diagonal;
+    }
+    aggregate(A, own, depth_, aggregates_);
+    const std::vector<std::int64_t> aggregateCounts = comm.allGather(aggregates_.count());
+    firstAggregate_ = static_cast<int>(
+        std::accumulate(aggregateCounts.begin(), aggregateCounts.begin() + comm.rank(), std::int64_t{0}));
+    coarseSize_ = static_cast<int>(std::accumulate(aggregateCounts.begin(), aggregateCounts.end(), std::int64_t{0}));
+
+    // The global aggregate of every local unknown: the own ones', and the halo's asked of
+    // their owners (by global row; each process owns a contiguous block of rows).
+    const std::vector<std::int64_t> rows = comm.allGather(static_cast<std::int64_t>(ownedRows));
+    std::vector<std::int64_t> rowStart(rows.size() + 1, 0);
+    std::partial_sum(rows.begin(), rows.end(), rowStart.begin() + 1);
+    const std::int64_t first = rowStart[static_cast<std::size_t>(comm.rank())];
+    std::vector<int> localOfRow(ownedRows);
+    for (int i = 0; i < own; ++i) {
+        localOfRow[static_cast<std::size_t>(globalIndex[i] - first)] = i;
+    }
+    std::vector<int> aggregateOf(localUnknowns, -1);
+    for (int i = 0; i < own; ++i) {
+        aggregateOf[static_cast<std::size_t>(i)] = firstAggregate_ + aggregates_.of[static_cast<std::size_t>(i)];
+    }
+    const auto ranks = static_cast<std::size_t>(comm.size());
+    std::vector<std::vector<std::int64_t>> asked(ranks);
+    std::vector<std::vector<std::size_t>> askedFor(ranks);  // the local unknowns asked about
+    for (std::size_t c = ownedRows; c < localUnknowns; ++c) {
+        const std::int64_t g = globalIndex[c];
+        if (g < 0) {
+            continue;
+        }
+        const auto owner = static_cast<std::size_t>(std::upper_bound(rowStart.begin(), rowStart.end(), g) -
+                                                    rowStart.begin() - 1);
+        asked[owner].push_back(g);
+        askedFor[owner].push_back(c);
+    }
+    std::vector<parallel::Buffer> questions(ranks);
+    for (std::size_t r = 0; r < ranks; ++r) {
+        parallel::appendBytes(questions[r], std::span<const std::int64_t>(asked[r]));
+    }
+    std::vector<parallel::Buffer> answers(ranks);
+    const std::vector<parallel::Buffer> received = comm.exchange(std::move(questions));
+    for (std::size_t r = 0; r < ranks; ++r) {
+        std::vector<std::int64_t> wanted(received[r].size() / sizeof(std::int64_t));
+        parallel::BufferReader(received[r]).read(std::span<std::int64_t>(wanted));
+        std::vector<int> reply;
+        reply.reserve(wanted.size());
+        for (const std::int64_t g : wanted) {
+            reply.push_back(aggregateOf[static_cast<std::size_t>(localOfRow[static_cast<std::size_t>(g - first)])]);
+        }
+        parallel::appendBytes(answers[r], std::span<const int>(reply));
+    }
+    const std::vector<parallel::Buffer> replies = comm.exchange(std::move(answers));
+    for (std::size_t r = 0; r < ranks; ++r) {
+        std::vector<int> theirs(askedFor[r].size());
+        parallel::BufferReader(replies[r]).read(std::span<int>(theirs));
+        for (std::size_t k = 0; k < theirs.size(); ++k) {
+            aggregateOf[askedFor[r][k]] = theirs[k];
+        }
+    }
+
+    // The rows of E of the own aggregates, each summed, then all of E on every process.
+    std::vector<CoarseEntry> entries;
+    std::vector<int> at(static_cast<std::size_t>(coarseSize_), -1);
+    std::vector<std::pair<int, scalar>> row;
+    for (int a = 0; a < aggregates_.count(); ++a) {
+        row.clear();
+        for (int m = aggregates_.start[static_cast<std::size_t>(a)]; m < aggregates_.start[static_cast<std::size_t>(a) + 1]; ++m) {
+            const int i = aggregates_.members[static_cast<std::size_t>(m)];
+            for (int k = A.outerIndexPtr()[i]; k < A.outerIndexPtr()[i + 1]; ++k) {
+                const int b = aggregateOf[static_cast<std::size_t>(A.innerIndexPtr()[k])];
+                if (b < 0) {
+                    continue;  // a dropped column (p = 0 where it is owned)
+                }
+                if (at[static_cast<std::size_t>(b)] < 0) {
+                    at[static_cast<std::size_t>(b)] = static_cast<int>(row.size());
+                    row.emplace_back(b, 0);
+                }
+                row[static_cast<std::size_t>(at[static_cast<std::size_t>(b)])].second -= A.valuePtr()[k];
+            }
+        }
+        for (const auto& [b, value] : row) {
+            at[static_cast<std::size_t>(b)] = -1;
+            entries.push_back({firstAggregate_ + a, b, value});
+        }
+    }
+    const std::vector<CoarseEntry> all = allGathered(comm, entries);
+    std::vector<Eigen::Triplet<scalar, int>> triplets;
+    triplets.reserve(all.size());
+    for (const CoarseEntry& e : all) {
+        triplets.emplace_back(e.row, e.column, e.value);
+    }
+    CoarseMatrix E(coarseSize_, coarseSize_);
+    E.setFromTriplets(triplets.begin(), triplets.end());
+    coarseSolver_.compute(E);
+    // Every process factorised the same E, so all agree.
+    coarse_ = coarseSolver_.info() == Eigen::Success;
+    return true;
+}
+
+void DistributedTwoLevel::apply(const scalar* r, scalar* z) const
+{
+    const auto own = inverseDiagonal_.size();
+    for (std::size_t i = 0; i < own; ++i) {
+        z[i] = inverseDiagonal_[i] * r[i];
+    }
+    if (!coarse_) {
+        return;
+    }
+    std::vector<scalar> residual(static_cast<std::size_t>(aggregates_.count()), 0);
+    for (int a = 0; a < aggregates_.count(); ++a) {
+        scalar sum = 0;
+        for (int m = aggregates_.start[static_cast<std::size_t>(a)]; m < aggregates_.start[static_cast<std::size_t>(a) + 1]; ++m) {
+            sum += r[aggregates_.members[static_cast<std::size_t>(m)]];
+        }
+        residual[static_cast<std::size_t>(a)] = sum;
+    }
+    const std::vector<scalar> all = allGathered(*comm_, residual);
+    const Eigen::VectorXd coarse = coarseSolver_.solve(Eigen::Map<const Eigen::VectorXd>(all.data(), coarseSize_));
+    for (std::size_t i = 0; i < own; ++i) {
+        z[i] += coarse[firstAggregate_ + aggregates_.of[i]];
+    }
+}
+
+} // namespace mps::numerics
