@@ -48,6 +48,9 @@ public:
     std::vector<Buffer> exchange(std::vector<Buffer> buffers) const;
     // Every rank's buffer on every rank, by rank.
     std::vector<Buffer> allGather(const Buffer& buffer) const;
+    // Every rank's `mine` on every rank, one after another in `all`: rank r's are counts[r]
+    // values (the counts known beforehand, one call).
+    void allGather(std::span<const double> mine, std::span<const int> counts, std::span<double> all) const;
     // The master gets every rank's buffer, by rank; the others get an empty list.
     std::vector<Buffer> gatherToMaster(Buffer buffer) const;
     // The master's buffer on every rank.

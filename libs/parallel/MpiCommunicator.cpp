@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <numeric>
 
@@ -123,6 +124,18 @@ std::vector<Buffer> Communicator::allGather(const Buffer& buffer) const
         all[r].assign(joined.begin() + offsets[r], joined.begin() + offsets[r] + counts[r]);
     }
     return all;
+}
+
+void Communicator::allGather(std::span<const double> mine, std::span<const int> counts, std::span<double> all) const
+{
+    if (size_ == 1) {
+        std::copy(mine.begin(), mine.end(), all.begin());
+        return;
+    }
+    std::vector<int> offsets(counts.size(), 0);
+    std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
+    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                   MPI_DOUBLE, comm(handle_));
 }
 
 std::int64_t Communicator::sum(std::int64_t value) const

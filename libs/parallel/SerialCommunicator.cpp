@@ -3,6 +3,7 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 namespace mps::parallel {
@@ -43,6 +44,11 @@ const void* Communicator::mpiHandle() const
 double Communicator::sum(double value) const { return value; }
 void Communicator::sum(std::span<double>) const {}
 std::vector<Buffer> Communicator::allGather(const Buffer& buffer) const { return {buffer}; }
+
+void Communicator::allGather(std::span<const double> mine, std::span<const int>, std::span<double> all) const
+{
+    std::copy(mine.begin(), mine.end(), all.begin());
+}
 std::int64_t Communicator::sum(std::int64_t value) const { return value; }
 double Communicator::max(double value) const { return value; }
 bool Communicator::any(bool value) const { return value; }

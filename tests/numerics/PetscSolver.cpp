@@ -77,8 +77,9 @@ TEST_CASE("PETSc's conjugate gradients give CHOLMOD's pressure with each precond
             CHECK(std::abs(result.iterations - solveWith(*own, system, y, 1e-12).iterations) <= 2);
         }
     }
-    // BoomerAMG by default.
-    CHECK(makeSolver("solver PETSc;")->description() == "PETSc CG (BoomerAMG)");
+    // Two levels by default for conjugate gradients, BoomerAMG for BiCGSTAB.
+    CHECK(makeSolver("solver PETSc;")->description() == "PETSc CG (twoLevel)");
+    CHECK(makeSolver("solver PETSc;", false)->description() == "PETSc BiCGSTAB (BoomerAMG)");
 }
 
 TEST_CASE("PETSc's BiCGSTAB gives UMFPACK's pressure on the non-symmetric matrix of Neumann walls",

@@ -69,7 +69,7 @@ class Parallel(unittest.TestCase):
         # The log gives the processes' shares and their communication.
         self.assertIn("Processes: 2, decomposeParDict method recursiveBisection", text)
         self.assertIn("processes: imbalance", text)
-        self.assertIn("Pressure solver: PETSc CG (BoomerAMG)", text)
+        self.assertIn("Pressure solver: PETSc CG (twoLevel)", text)
         for name in ("pressure", "bed"):
             _t, one = readers.sampler_series(runs[0], name, "p")
             _t, two = readers.sampler_series(runs[1], name, "p")

@@ -46,9 +46,11 @@ bool DistributedTwoLevel::setUp(const parallel::Communicator& comm, const Sparse
     }
     aggregate(A, own, depth_, aggregates_);
     const std::vector<std::int64_t> aggregateCounts = comm.allGather(aggregates_.count());
-    firstAggregate_ = static_cast<int>(
-        std::accumulate(aggregateCounts.begin(), aggregateCounts.begin() + comm.rank(), std::int64_t{0}));
-    coarseSize_ = static_cast<int>(std::accumulate(aggregateCounts.begin(), aggregateCounts.end(), std::int64_t{0}));
+    aggregateCounts_.assign(aggregateCounts.begin(), aggregateCounts.end());
+    firstAggregate_ = std::accumulate(aggregateCounts_.begin(), aggregateCounts_.begin() + comm.rank(), 0);
+    coarseSize_ = std::accumulate(aggregateCounts_.begin(), aggregateCounts_.end(), 0);
+    residual_.resize(static_cast<std::size_t>(aggregates_.count()));
+    coarseResidual_.resize(coarseSize_);
 
     // The global aggregate of every local unknown: the own ones', and the halo's asked of
     // their owners (by global row; each process owns a contiguous block of rows).
@@ -150,18 +152,17 @@ void DistributedTwoLevel::apply(const scalar* r, scalar* z) const
     if (!coarse_) {
         return;
     }
-    std::vector<scalar> residual(static_cast<std::size_t>(aggregates_.count()), 0);
     for (int a = 0; a < aggregates_.count(); ++a) {
         scalar sum = 0;
         for (int m = aggregates_.start[static_cast<std::size_t>(a)]; m < aggregates_.start[static_cast<std::size_t>(a) + 1]; ++m) {
             sum += r[aggregates_.members[static_cast<std::size_t>(m)]];
         }
-        residual[static_cast<std::size_t>(a)] = sum;
+        residual_[static_cast<std::size_t>(a)] = sum;
     }
-    const std::vector<scalar> all = allGathered(*comm_, residual);
-    const Eigen::VectorXd coarse = coarseSolver_.solve(Eigen::Map<const Eigen::VectorXd>(all.data(), coarseSize_));
+    comm_->allGather(residual_, aggregateCounts_, std::span<scalar>(coarseResidual_.data(), coarseResidual_.size()));
+    coarseSolution_ = coarseSolver_.solve(coarseResidual_);
     for (std::size_t i = 0; i < own; ++i) {
-        z[i] += coarse[firstAggregate_ + aggregates_.of[i]];
+        z[i] += coarseSolution_[firstAggregate_ + aggregates_.of[i]];
     }
 }
 

@@ -53,6 +53,10 @@ private:
     std::vector<scalar> inverseDiagonal_;
     bool coarse_ = false;
     Eigen::SimplicialLLT<CoarseMatrix> coarseSolver_;
+    std::vector<int> aggregateCounts_;  // by process
+    mutable std::vector<scalar> residual_;        // this process's aggregates
+    mutable Eigen::VectorXd coarseResidual_;      // all aggregates
+    mutable Eigen::VectorXd coarseSolution_;
 };
 
 } // namespace mps::numerics

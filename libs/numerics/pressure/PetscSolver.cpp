@@ -235,7 +235,10 @@ void checkTogether(const parallel::Communicator& communicator, const std::string
 
 PetscSolver::PetscSolver(const Dictionary& pressure, const PressureSolverSettings& settings, bool symmetricMatrix)
     : settings_(settings), symmetric_(symmetricMatrix),
-      preconditioner_(preconditioners().select(pressure, "preconditioner", "BoomerAMG")),
+      // Two levels for conjugate gradients: the fastest on the few processes measured
+      // (docs/parallel.md, "Cost"); BoomerAMG for BiCGSTAB, and where many processes share
+      // the coarse problem.
+      preconditioner_(preconditioners().select(pressure, "preconditioner", symmetricMatrix ? "twoLevel" : "BoomerAMG")),
       twoLevel_(settings.aggregateDepth)
 {
     description_ = std::string("PETSc ") + (symmetric_ ? "CG" : "BiCGSTAB") + " (" +

@@ -6,10 +6,12 @@
 //     walls. Like CHOLMOD and PCG it solves (-A) x = -b, so that CG and the multigrid
 //     preconditioners see a positive definite matrix.
 //
-//     Preconditioners: BoomerAMG (hypre's, through PETSc's PCHYPRE, with the settings of
-//     pressure/BoomerAMGSettings.hpp; the default), GAMG (PETSc's smoothed-aggregation
-//     multigrid), jacobi (the diagonal), none. As with our own BoomerAMG the matrix and
-//     the hierarchy are built afresh every solve: the unknowns change with the free surface.
+//     Preconditioners: twoLevel (the two-level preconditioner over the processes,
+//     pressure/DistributedTwoLevel.hpp; CG only, and its default), BoomerAMG (hypre's,
+//     through PETSc's PCHYPRE, with the settings of pressure/BoomerAMGSettings.hpp;
+//     BiCGSTAB's default), GAMG (PETSc's smoothed-aggregation multigrid), jacobi (the
+//     diagonal), none. The matrix and the preconditioner are built afresh every solve: the
+//     unknowns change with the free surface.
 //
 //     A solve converges when |b - A x| <= tolerance |b| in the unpreconditioned norm, from
 //     the initial guess in x (warm start), within maxIter iterations; it reports the
@@ -26,7 +28,7 @@
 //     pressure
 //     {
 //         solver          PETSc;
-//         preconditioner  BoomerAMG;  // BoomerAMG | GAMG | jacobi | none
+//         preconditioner  twoLevel;   // twoLevel (CG) | BoomerAMG | GAMG | jacobi | none
 //         tolerance       1e-6;
 //         maxIter         1000;
 //     }
@@ -43,9 +45,9 @@ class PetscSolver final : public PressureSolver {
 public:
     enum class Preconditioner { boomerAMG, gamg, jacobi, none, twoLevel };
 
-    // The `preconditioner` of the `pressure` dictionary (BoomerAMG when absent); an unknown
-    // name is an Error at its line naming the valid ones. CG when symmetricMatrix, else
-    // BiCGSTAB.
+    // The `preconditioner` of the `pressure` dictionary (when absent twoLevel for CG,
+    // BoomerAMG for BiCGSTAB); an unknown name is an Error at its line naming the valid
+    // ones. CG when symmetricMatrix, else BiCGSTAB.
     PetscSolver(const Dictionary& pressure, const PressureSolverSettings& settings, bool symmetricMatrix);
 
     // The whole system on this process alone (MPI_COMM_SELF).

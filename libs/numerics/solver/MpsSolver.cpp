@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace mps::numerics {
@@ -914,10 +915,22 @@ void MpsSolver::logSummary(const RunSummary& summary)
          << (summary.wallTime > 0 ? summary.fluidParticleSteps / summary.wallTime : 0) << " per second, "
          << perParticleStep << " us per particle-step\n";
     if (parallel_) {
+        // Each process's share: its particles now, its wall time and its communication.
         const parallel::Communicator& comm = parallel_->comm();
-        log_ << "Processes: " << comm.size() << ", halo and communication " << comm.max(parallel_->communicationTime())
-             << " s at most (mean " << comm.sum(parallel_->communicationTime()) / comm.size()
-             << " s), wall time " << comm.max(summary.wallTime) << " s at most\n";
+        const std::vector<int> one(static_cast<std::size_t>(comm.size()), 1);
+        std::vector<scalar> walls(one.size());
+        std::vector<scalar> communication(one.size());
+        const scalar mine[2] = {summary.wallTime, parallel_->communicationTime()};
+        comm.allGather(std::span<const scalar>(mine, 1), one, walls);
+        comm.allGather(std::span<const scalar>(mine + 1, 1), one, communication);
+        for (std::size_t r = 0; r < one.size(); ++r) {
+            log_ << "Process " << r << ": " << parallel_->counts()[r] << " particles, wall time " << walls[r]
+                 << " s, halo and communication " << communication[r] << " s\n";
+        }
+        log_ << "Processes: " << comm.size() << ", halo and communication "
+             << *std::max_element(communication.begin(), communication.end()) << " s at most (mean "
+             << std::accumulate(communication.begin(), communication.end(), 0.0) / comm.size() << " s), wall time "
+             << *std::max_element(walls.begin(), walls.end()) << " s at most\n";
     }
     log_ << "Particles removed (left the domain): " << removed_ << ", of which " << outflow_
          << " through its open faces; pressure solves not converged: " << failures_ << std::endl;
