@@ -114,30 +114,45 @@ class Parallel(unittest.TestCase):
         self.assertLess(largest_difference(height_one, height_two), 1e-6)
         self.assertSameParticles(*runs)
 
-    def test_neumann_walls_on_two_processes(self):
-        # The paper's wall condition: a wall takes its partner's pressure, and a partner
-        # across the cut is another process's. Before the impact the runs on one and two
-        # processes agree to the digits written; after it (where rounding grows) the
-        # pressures and the particles differ by no more than twice what the tolerance moves
-        # a one-process run (1e-10 against 1e-11; measured: 1.5 Pa and 2.2 Pa). One process
-        # solves with PETSc's BiCGSTAB too.
+    def assertWithinToleranceEffect(self, tutorial, l0, end_time, label, changes=None):
+        """Runs `tutorial` on one process (PETSc's solve, the pressure to 1e-11 and 1e-10)
+        and on two (1e-11), and checks that the two-process run's wall pressures and
+        particles differ from the one-process run's by no more than twice what the
+        tolerance moves the one-process run, and its front by under 1 um. Returns the
+        log of the two-process run."""
         def run(tolerance, processes):
-            changes = {"system/mpsSchemes": lambda text: text + "wallBoundary neumann;\n",
-                       "system/mpsSolution": {"tolerance": tolerance}}
+            change_set = dict(changes or {})
+            solution = [{"tolerance": tolerance}]
             if not processes:
-                changes["system/mpsSolution"] = [changes["system/mpsSolution"],
-                                                 lambda text: text.replace("tolerance", "solver PETSc;\n    tolerance", 1)]
-            return variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=changes,
-                                label="neumann" + tolerance, processes=processes)
+                solution.append(lambda text: text.replace("tolerance", "solver PETSc;\n    tolerance", 1))
+            change_set["system/mpsSolution"] = solution
+            return variants.run(tutorial, l0=l0, end_time=end_time, extra_changes=change_set,
+                                label=label + tolerance, processes=processes)
         one, coarser, two = run("1e-11", None), run("1e-10", None), run("1e-11", 2)
-        with open(os.path.join(two, "log.mpsSolve")) as stream:
-            self.assertIn("Pressure solver: PETSc BiCGSTAB (BoomerAMG)", stream.read())
-        tolerance_effect = self.pressure_difference(one, coarser)
-        self.assertLess(self.pressure_difference(one, two), 2 * tolerance_effect)
+        self.assertLess(self.pressure_difference(one, two), 2 * self.pressure_difference(one, coarser))
         _t, (front_one, _h) = readers.sampler_series(one, "front", "surgeFront")
         _t, (front_two, _h) = readers.sampler_series(two, "front", "surgeFront")
         self.assertLess(largest_difference(front_one, front_two), 1e-6)
         self.assertSameParticles(one, two, within=2 * position_difference(one, coarser))
+        with open(os.path.join(two, "log.mpsSolve")) as stream:
+            return stream.read()
+
+    def test_neumann_walls_on_two_processes(self):
+        # The paper's wall condition: a wall takes its partner's pressure, and a partner
+        # across the cut is another process's. Before the impact the runs on one and two
+        # processes agree to the digits written; after it (where rounding grows as much as
+        # the tolerance's effect) within twice what the tolerance moves one process
+        # (measured: 1.5 Pa against 2.2 Pa, 19 um against 19 um).
+        log = self.assertWithinToleranceEffect(
+            "damBreak", 0.02, 0.6, "neumann",
+            {"system/mpsSchemes": lambda text: text + "wallBoundary neumann;\n"})
+        self.assertIn("Pressure solver: PETSc BiCGSTAB (BoomerAMG)", log)
+
+    def test_dam_break3D_on_two_processes(self):
+        # Lobovsky's tank in 3D at l0 = 0.025 m (1728 fluid particles) to t* = 3.4, the cut
+        # across its length (measured: 0.046 Pa against 4076 Pa at the wall).
+        log = self.assertWithinToleranceEffect("damBreak3D", 0.025, 0.6, "tolerance")
+        self.assertIn("Processes: 2, decomposeParDict method recursiveBisection", log)
 
     def test_rebalancing_keeps_the_shares_equal(self):
         # The dam break moves its water from one subdomain into the other: left alone the
