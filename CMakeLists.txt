@@ -49,7 +49,7 @@ if(MPS_MPI)
     find_program(MPS_MPIEXEC NAMES mpirun mpiexec REQUIRED)
 endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOGeometry IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry IOXML)
 # g++ 12 implements OpenMP 4.5; nothing here needs more.
 find_package(OpenMP)
 

@@ -180,28 +180,27 @@ void writeOutlineVtp(const SurfaceOutline& outline, const std::filesystem::path&
     checkWritten(out, file);
 }
 
-void writeOutlineSeries(const std::filesystem::path& folder)
+void writeTimeSeries(const std::filesystem::path& folder, const std::string& file)
 {
     std::vector<std::pair<scalar, std::string>> entries;
     for (const auto& item : std::filesystem::directory_iterator(folder)) {
         const std::string name = item.path().filename().string();
         scalar time = 0;
         const auto [end, failure] = std::from_chars(name.data(), name.data() + name.size(), time);
-        if (failure == std::errc() && end == name.data() + name.size() &&
-            std::filesystem::exists(item.path() / "outline.vtp")) {
+        if (failure == std::errc() && end == name.data() + name.size() && std::filesystem::exists(item.path() / file)) {
             entries.emplace_back(time, name);
         }
     }
     std::sort(entries.begin(), entries.end());
-    const auto file = folder / "outline.vtp.series";
-    auto out = openForWriting(file, 17);
+    const auto index = folder / (file + ".series");
+    auto out = openForWriting(index, 17);
     out << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
     for (std::size_t k = 0; k < entries.size(); ++k) {
-        out << "    { \"name\" : \"" << entries[k].second << "/outline.vtp\", \"time\" : "
+        out << "    { \"name\" : \"" << entries[k].second << "/" << file << "\", \"time\" : "
             << entries[k].first << " }" << (k + 1 < entries.size() ? "," : "") << '\n';
     }
     out << "  ]\n}\n";
-    checkWritten(out, file);
+    checkWritten(out, index);
 }
 
 } // namespace mps::post

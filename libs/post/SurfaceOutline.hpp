@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace mps::post {
@@ -36,8 +37,9 @@ void writeOutlineCsv(const SurfaceOutline& outline, const std::filesystem::path&
 // with a `chain` cell-data array.
 void writeOutlineVtp(const SurfaceOutline& outline, const std::filesystem::path& file, int precision);
 
-// `folder`/outline.vtp.series, the index ParaView opens as one animated data set: every
-// `folder`/<time>/outline.vtp present, by time (so earlier runs' outlines stay listed).
-void writeOutlineSeries(const std::filesystem::path& folder);
+// `folder`/<file>.series, the index ParaView opens as one animated data set: every
+// `folder`/<time>/<file> present (outline.vtp, surface.vtp), by time (so earlier runs'
+// files stay listed).
+void writeTimeSeries(const std::filesystem::path& folder, const std::string& file);
 
 } // namespace mps::post

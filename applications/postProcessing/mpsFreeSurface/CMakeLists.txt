@@ -1,1 +1,1 @@
-mps_add_application(mpsPost mpsNumerics mpsCore)
+mps_add_application(mpsPost mpsVtk mpsNumerics mpsCore)

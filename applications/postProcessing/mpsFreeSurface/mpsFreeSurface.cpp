@@ -15,7 +15,9 @@
 //       indexed by postProcessing/freeSurface/outline.vtp.series for ParaView;
 //     - appends the surge front and the column height at the left wall
 //       (post/SurgeFront.hpp) to postProcessing/freeSurface/<first time>/surgeFront
-//       (`# Time front height`, the probes layout).
+//       (`# Time front height`, the probes layout);
+//     - in 3D, the water as a closed triangle mesh (vtk/WaterSurface.hpp) to
+//       postProcessing/freeSurface/<time>/surface.vtp, indexed by surface.vtp.series.
 //
 // Usage
 //     mpsFreeSurface [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero]
@@ -32,6 +34,7 @@
 #include "post/SurfaceOutline.hpp"
 #include "post/SurgeFront.hpp"
 #include "post/SurgeFrontFunction.hpp"
+#include "vtk/WaterSurface.hpp"
 
 #include <filesystem>
 #include <string>
@@ -99,6 +102,21 @@ int main(int argc, char* argv[])
             mps::post::writeOutlineCsv(outline, output / time.name / "outline.csv", control.writePrecision);
             mps::post::writeOutlineVtp(outline, output / time.name / "outline.vtp", control.writePrecision);
 
+            std::string meshNote;
+            if (lattice.dimension == 3) {
+                std::vector<mps::Vector> fluid;
+                for (std::size_t i = 0; i < particles.size(); ++i) {
+                    if (particles.isFluid(i)) {
+                        fluid.push_back(particles.position()[i]);
+                    }
+                }
+                const auto mesh = mps::vtk::waterSurface(fluid, lattice.l0);
+                mps::vtk::writeWaterSurface(mesh, output / time.name / "surface.vtp");
+                const auto size = mps::vtk::measure(mesh);
+                meshNote = ", water surface " + std::to_string(size.triangles) + " triangles enclosing " +
+                           std::to_string(size.volume) + " m3";
+            }
+
             const auto front = mps::post::measureSurgeFront(particles, frontSettings);
             frontFile->writeRow(value, std::vector<mps::scalar>{front.front, front.height});
 
@@ -107,8 +125,11 @@ int main(int argc, char* argv[])
                 lattice.dimension == 2 ? ", " + std::to_string(outline.chains.size()) + " outline chains" : "";
             mps::logInfo("Time = " + time.name + ": " + std::to_string(surfaceCount) + " free-surface particles" +
                          outlineNote + ", front " + std::to_string(front.front) + " m, height " +
-                         std::to_string(front.height) + " m");
+                         std::to_string(front.height) + " m" + meshNote);
         }
-        mps::post::writeOutlineSeries(output);
+        mps::post::writeTimeSeries(output, "outline.vtp");
+        if (lattice.dimension == 3) {
+            mps::post::writeTimeSeries(output, "surface.vtp");
+        }
     });
 }
