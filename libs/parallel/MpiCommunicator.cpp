@@ -51,6 +51,25 @@ MPI_Comm comm(const void* handle)
     return *static_cast<const MPI_Comm*>(handle);
 }
 
+// One value reduced over the processes (the value itself on one).
+template <class T> T allReduce(T value, MPI_Datatype type, MPI_Op operation, int size, const void* handle)
+{
+    if (size == 1) {
+        return value;
+    }
+    T result{};
+    MPI_Allreduce(&value, &result, 1, type, operation, comm(handle));
+    return result;
+}
+
+// Where each rank's part starts in an all-gather of these counts.
+std::vector<int> offsetsOf(std::span<const int> counts)
+{
+    std::vector<int> offsets(counts.size(), 0);
+    std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
+    return offsets;
+}
+
 } // namespace
 
 void ensureMpi()
@@ -90,12 +109,7 @@ const void* Communicator::mpiHandle() const
 
 double Communicator::sum(double value) const
 {
-    if (size_ == 1) {
-        return value;
-    }
-    double result = 0;
-    MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_SUM, comm(handle_));
-    return result;
+    return allReduce(value, MPI_DOUBLE, MPI_SUM, size_, handle_);
 }
 
 void Communicator::sum(std::span<double> values) const
@@ -114,9 +128,8 @@ std::vector<Buffer> Communicator::allGather(const Buffer& buffer) const
         return all;
     }
     const std::vector<std::int64_t> sizes = allGather(static_cast<std::int64_t>(buffer.size()));
-    std::vector<int> counts(sizes.begin(), sizes.end());
-    std::vector<int> offsets(counts.size(), 0);
-    std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
+    const std::vector<int> counts(sizes.begin(), sizes.end());
+    const std::vector<int> offsets = offsetsOf(counts);
     Buffer joined(static_cast<std::size_t>(offsets.back() + counts.back()));
     MPI_Allgatherv(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, joined.data(), counts.data(),
                    offsets.data(), MPI_BYTE, comm(handle_));
@@ -132,30 +145,19 @@ void Communicator::allGather(std::span<const double> mine, std::span<const int> 
         std::copy(mine.begin(), mine.end(), all.begin());
         return;
     }
-    std::vector<int> offsets(counts.size(), 0);
-    std::partial_sum(counts.begin(), counts.end() - 1, offsets.begin() + 1);
+    const std::vector<int> offsets = offsetsOf(counts);
     MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
                    MPI_DOUBLE, comm(handle_));
 }
 
 std::int64_t Communicator::sum(std::int64_t value) const
 {
-    if (size_ == 1) {
-        return value;
-    }
-    std::int64_t result = 0;
-    MPI_Allreduce(&value, &result, 1, MPI_INT64_T, MPI_SUM, comm(handle_));
-    return result;
+    return allReduce(value, MPI_INT64_T, MPI_SUM, size_, handle_);
 }
 
 double Communicator::max(double value) const
 {
-    if (size_ == 1) {
-        return value;
-    }
-    double result = 0;
-    MPI_Allreduce(&value, &result, 1, MPI_DOUBLE, MPI_MAX, comm(handle_));
-    return result;
+    return allReduce(value, MPI_DOUBLE, MPI_MAX, size_, handle_);
 }
 
 bool Communicator::any(bool value) const

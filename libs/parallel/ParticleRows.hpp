@@ -61,6 +61,27 @@ private:
     std::size_t at_ = 0;
 };
 
+// The bytes of plain values, as a buffer of their own.
+template <class T> Buffer bytesOf(std::span<const T> values)
+{
+    Buffer buffer;
+    appendBytes(buffer, values);
+    return buffer;
+}
+
+// The values of buffers of plain values (bytesOf()), one buffer after another: what every
+// process sent, in rank order, after Communicator::allGather or gatherToMaster.
+template <class T> std::vector<T> joined(const std::vector<Buffer>& parts)
+{
+    std::vector<T> values;
+    for (const Buffer& part : parts) {
+        const std::size_t at = values.size();
+        values.resize(at + part.size() / sizeof(T));
+        BufferReader(part).read(std::span<T>(values).subspan(at));
+    }
+    return values;
+}
+
 // The names and kinds of every field, then the rows `rows` of each.
 void appendParticles(Buffer& buffer, const ParticleFields& particles, std::span<const std::size_t> rows);
 // Appends to `particles` the particles of a buffer written by appendParticles; returns how

@@ -1,5 +1,6 @@
 #include "vtk/WaterSurface.hpp"
 
+#include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 
 #include <vtkDoubleArray.h>
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <system_error>
 
 namespace mps::vtk {
 
@@ -125,17 +127,19 @@ WaterSurfaceSize measure(vtkPolyData* mesh)
 void writeWaterSurface(vtkPolyData* mesh, const std::filesystem::path& file)
 {
     std::filesystem::create_directories(file.parent_path());
-    const std::filesystem::path temporary = file.parent_path() / ("." + file.filename().string() + ".writing");
+    const auto temporary = temporaryPathFor(file);
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetFileName(temporary.string().c_str());
+    writer->SetFileName(temporary.c_str());
     writer->SetInputData(mesh);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    if (writer->Write() != 1) {
-        std::filesystem::remove(temporary);
-        throw Error("cannot write " + file.string());
+    // VTK reports a failed write through its return value and error code, not exceptions.
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw Error("cannot write VTK file " + file.string());
     }
-    std::filesystem::rename(temporary, file);
+    moveIntoPlace(temporary, file);
 }
 
 } // namespace mps::vtk

@@ -56,14 +56,8 @@ ParticleFields owned(const ParticleFields& all, const Decomposition& decompositi
 std::vector<label> allIds(const ParticleFields& particles, std::size_t first, std::size_t last, const Communicator& comm)
 {
     const auto& id = particles.get<label>("id");
-    parallel::Buffer buffer;
-    parallel::appendBytes(buffer, std::span<const label>(id.data() + first, last - first));
-    std::vector<label> ids;
-    for (const parallel::Buffer& b : comm.gatherToMaster(std::move(buffer))) {
-        std::vector<label> part(b.size() / sizeof(label));
-        parallel::BufferReader(b).read(std::span<label>(part));
-        ids.insert(ids.end(), part.begin(), part.end());
-    }
+    std::vector<label> ids = parallel::joined<label>(
+        comm.gatherToMaster(parallel::bytesOf(std::span<const label>(id.data() + first, last - first))));
     std::sort(ids.begin(), ids.end());
     return ids;
 }

@@ -135,14 +135,7 @@ void RigidBodies::setReferencePositions(const StepContext& context)
     }
     if (context.processes) {
         for (auto& body : members) {
-            parallel::Buffer mine;
-            parallel::appendBytes(mine, std::span<const Vector>(body));
-            body.clear();
-            for (const parallel::Buffer& part : context.processes->allGather(mine)) {
-                std::vector<Vector> theirs(part.size() / sizeof(Vector));
-                parallel::BufferReader(part).read(std::span<Vector>(theirs));
-                body.insert(body.end(), theirs.begin(), theirs.end());
-            }
+            body = parallel::joined<Vector>(context.processes->allGather(parallel::bytesOf(std::span<const Vector>(body))));
         }
     }
     for (std::size_t b = 0; b < bodies_.size(); ++b) {

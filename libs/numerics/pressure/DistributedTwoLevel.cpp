@@ -9,20 +9,6 @@ namespace mps::numerics {
 
 namespace {
 
-// Every process's values of `mine`, by rank, one after another.
-template <class T> std::vector<T> allGathered(const parallel::Communicator& comm, const std::vector<T>& mine)
-{
-    parallel::Buffer buffer;
-    parallel::appendBytes(buffer, std::span<const T>(mine));
-    std::vector<T> all;
-    for (const parallel::Buffer& part : comm.allGather(buffer)) {
-        std::vector<T> theirs(part.size() / sizeof(T));
-        parallel::BufferReader(part).read(std::span<T>(theirs));
-        all.insert(all.end(), theirs.begin(), theirs.end());
-    }
-    return all;
-}
-
 struct CoarseEntry {
     int row;
     int column;
@@ -81,19 +67,18 @@ bool DistributedTwoLevel::setUp(const parallel::Communicator& comm, const Sparse
     }
     std::vector<parallel::Buffer> questions(ranks);
     for (std::size_t r = 0; r < ranks; ++r) {
-        parallel::appendBytes(questions[r], std::span<const std::int64_t>(asked[r]));
+        questions[r] = parallel::bytesOf(std::span<const std::int64_t>(asked[r]));
     }
     std::vector<parallel::Buffer> answers(ranks);
     const std::vector<parallel::Buffer> received = comm.exchange(std::move(questions));
     for (std::size_t r = 0; r < ranks; ++r) {
-        std::vector<std::int64_t> wanted(received[r].size() / sizeof(std::int64_t));
-        parallel::BufferReader(received[r]).read(std::span<std::int64_t>(wanted));
+        const std::vector<std::int64_t> wanted = parallel::joined<std::int64_t>({received[r]});
         std::vector<int> reply;
         reply.reserve(wanted.size());
         for (const std::int64_t g : wanted) {
             reply.push_back(aggregateOf[static_cast<std::size_t>(localOfRow[static_cast<std::size_t>(g - first)])]);
         }
-        parallel::appendBytes(answers[r], std::span<const int>(reply));
+        answers[r] = parallel::bytesOf(std::span<const int>(reply));
     }
     const std::vector<parallel::Buffer> replies = comm.exchange(std::move(answers));
     for (std::size_t r = 0; r < ranks; ++r) {
@@ -129,7 +114,8 @@ bool DistributedTwoLevel::setUp(const parallel::Communicator& comm, const Sparse
             entries.push_back({firstAggregate_ + a, b, value});
         }
     }
-    const std::vector<CoarseEntry> all = allGathered(comm, entries);
+    const std::vector<CoarseEntry> all =
+        parallel::joined<CoarseEntry>(comm.allGather(parallel::bytesOf(std::span<const CoarseEntry>(entries))));
     std::vector<Eigen::Triplet<scalar, int>> triplets;
     triplets.reserve(all.size());
     for (const CoarseEntry& e : all) {

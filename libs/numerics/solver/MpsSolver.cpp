@@ -156,8 +156,8 @@ MpsSolver::MpsSolver(Case simulationCase, const FunctionObjectTypes& functionObj
         // from its own neighbours: the copies the own rows see need their whole
         // neighbourhood too, so then the halo reaches twice the radius.
         const scalar reach = (walls_->symmetricMatrix() ? 1 : 2) * kernel_.maxRadius();
-        parallel_ = std::make_unique<ParallelRun>(case_, *processes, lattice_.dimension,
-                                                  reach + std::max(searchSettings.skin, lattice_.l0));
+        parallel_ = std::make_unique<ParallelRun>(case_, *processes, lattice_.dimension, reach,
+                                                  std::max(searchSettings.skin, lattice_.l0));
         parallel_->distribute(particles_, domain_.bounds);
     }
     // Only the master writes, so only it samples.
@@ -379,7 +379,10 @@ void MpsSolver::prepareStep()
     // The list of the new particle set: the approach Courant number and the stages before
     // the predicted positions' search read it.
     search_->rebuildAtNextUpdate();
-    search_->update(particles_.position());
+    {
+        const auto scope = timers_.measure(TimedStage::neighbours);
+        search_->update(particles_.position());
+    }
     compactedList_.reset();
     walls_->updateMasks(particles_.type());
 }
@@ -413,7 +416,7 @@ void MpsSolver::startOfStepForces()
     if (!needed) {
         return;
     }
-    {
+    if (!parallel_) {  // a parallel run's prepareStep() found the neighbours of these positions
         const auto scope = timers_.measure(TimedStage::neighbours);
         search_->update(particles_.position());
     }
@@ -669,7 +672,7 @@ void MpsSolver::checkHaloMargin() const
         moved = std::max(moved, (x[i] - startPositions_[i]).norm());
     }
     moved = parallel_->comm().max(moved);
-    const scalar margin = parallel_->haloWidth() - (walls_->symmetricMatrix() ? 1 : 2) * kernel_.maxRadius();
+    const scalar margin = parallel_->margin();
     if (moved > 0.5 * margin) {
         std::ostringstream s;
         s << "time " << runTime_.value() << ", step " << runTime_.timeIndex() << ": a particle moved "

@@ -8,8 +8,8 @@
 namespace mps::numerics {
 
 ParallelRun::ParallelRun(const Case& simulationCase, const parallel::Communicator& comm, int dimension,
-                         scalar haloWidth)
-    : comm_(comm), dimension_(dimension), haloWidth_(haloWidth)
+                         scalar reach, scalar margin)
+    : comm_(comm), dimension_(dimension), reach_(reach), margin_(margin)
 {
     const Dictionary dict = simulationCase.readSystem("decomposeParDict");
     settings_ = parallel::DecomposeSettings::read(dict, dimension);
@@ -33,7 +33,7 @@ void ParallelRun::distribute(ParticleFields& particles, const Bounds& domain)
     }
     particles.removeIf(other);
     halo_ = parallel::Halo();
-    halo_.build(particles, decomposition_, haloWidth_, comm_);
+    halo_.build(particles, decomposition_, haloWidth(), comm_);
     counts_ = comm_.allGather(static_cast<std::int64_t>(halo_.owned()));
 }
 
@@ -49,7 +49,7 @@ scalar ParallelRun::redistribute(ParticleFields& particles, label step)
         rebalance(particles);
     }
     parallel::migrate(particles, decomposition_, comm_);
-    halo_.build(particles, decomposition_, haloWidth_, comm_);
+    halo_.build(particles, decomposition_, haloWidth(), comm_);
     counts_ = comm_.allGather(static_cast<std::int64_t>(halo_.owned()));
     return before;
 }
@@ -57,28 +57,20 @@ scalar ParallelRun::redistribute(ParticleFields& particles, label step)
 // The master cuts all positions anew and sends the boxes to every process.
 void ParallelRun::rebalance(const ParticleFields& particles)
 {
-    parallel::Buffer mine;
-    parallel::appendBytes(mine, std::span<const Vector>(particles.position()));
-    const std::vector<parallel::Buffer> all = comm_.gatherToMaster(std::move(mine));
+    const std::vector<Vector> positions =
+        parallel::joined<Vector>(comm_.gatherToMaster(parallel::bytesOf(std::span<const Vector>(particles.position()))));
     parallel::Buffer boxes;
     if (comm_.master()) {
-        std::vector<Vector> positions;
-        for (const parallel::Buffer& buffer : all) {
-            std::vector<Vector> part(buffer.size() / sizeof(Vector));
-            parallel::BufferReader(buffer).read(std::span<Vector>(part));
-            positions.insert(positions.end(), part.begin(), part.end());
-        }
         const auto cut = parallel::Decomposition::recursiveBisection(positions, comm_.size(), dimension_);
         std::vector<Vector> corners;
         for (const Bounds& box : cut.boxes()) {
             corners.push_back(box.min);
             corners.push_back(box.max);
         }
-        parallel::appendBytes(boxes, std::span<const Vector>(corners));
+        boxes = parallel::bytesOf(std::span<const Vector>(corners));
     }
     comm_.broadcast(boxes);
-    std::vector<Vector> corners(2 * static_cast<std::size_t>(comm_.size()));
-    parallel::BufferReader(boxes).read(std::span<Vector>(corners));
+    const std::vector<Vector> corners = parallel::joined<Vector>({boxes});
     std::vector<Bounds> cut;
     for (std::size_t r = 0; r < corners.size(); r += 2) {
         cut.push_back(Bounds{corners[r], corners[r + 1]});

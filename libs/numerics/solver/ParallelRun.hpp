@@ -35,11 +35,15 @@ class ParallelRun {
 public:
     static inline const std::string idField = "particleId";
 
-    ParallelRun(const Case& simulationCase, const parallel::Communicator& comm, int dimension, scalar haloWidth);
+    // The halo reaches `reach` (what the own rows read) and `margin` (what the particles
+    // may move until it is built again) beyond the subdomain.
+    ParallelRun(const Case& simulationCase, const parallel::Communicator& comm, int dimension, scalar reach,
+                scalar margin);
 
     const parallel::Communicator& comm() const { return comm_; }
     const parallel::DecomposeSettings& settings() const { return settings_; }
-    scalar haloWidth() const { return haloWidth_; }
+    scalar haloWidth() const { return reach_ + margin_; }
+    scalar margin() const { return margin_; }
 
     // Keeps this process's share of the whole start state, which every process read;
     // numbers the particles in their order. `domain`: the solver's, for method simple.
@@ -101,7 +105,8 @@ private:
     const parallel::Communicator& comm_;
     parallel::DecomposeSettings settings_;
     int dimension_ = 2;
-    scalar haloWidth_ = 0;
+    scalar reach_ = 0;
+    scalar margin_ = 0;
     parallel::Decomposition decomposition_;
     parallel::Halo halo_;
     std::vector<std::int64_t> counts_;
