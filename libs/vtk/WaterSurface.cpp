@@ -1,7 +1,6 @@
 #include "vtk/WaterSurface.hpp"
 
-#include "core/AtomicFile.hpp"
-#include "core/Error.hpp"
+#include "vtk/XmlFileWriting.hpp"
 
 #include <vtkDoubleArray.h>
 #include <vtkFlyingEdges3D.h>
@@ -13,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <system_error>
 
 namespace mps::vtk {
 
@@ -127,19 +125,11 @@ WaterSurfaceSize measure(vtkPolyData* mesh)
 void writeWaterSurface(vtkPolyData* mesh, const std::filesystem::path& file)
 {
     std::filesystem::create_directories(file.parent_path());
-    const auto temporary = temporaryPathFor(file);
     auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-    writer->SetFileName(temporary.c_str());
     writer->SetInputData(mesh);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();
-    // VTK reports a failed write through its return value and error code, not exceptions.
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        throw Error("cannot write VTK file " + file.string());
-    }
-    moveIntoPlace(temporary, file);
+    writeXmlFile(*writer, file);
 }
 
 } // namespace mps::vtk
