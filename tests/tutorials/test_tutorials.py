@@ -47,11 +47,11 @@ class Tutorials(unittest.TestCase):
         self.assertLess(m["speedRms"], 0.02 * m["speedScale"])
 
     def test_hydrostatic3D_pressure_and_rest(self):
-        # 3D: 10 x 10 x 10 fluid particles at l0 = 0.02 for 0.3 s. The surface particles,
+        # 3D: 10 x 30 x 10 fluid particles at l0 = 0.01 for 0.3 s. The surface particles,
         # the top layer's centres l0/2 below the water's top, carry p = 0, so the pressure
         # is rho g (H - l0/2 - y): the bed and the probes sit l0 / (2 H) below rho g (H - y),
         # within 0.5 % of rho g H; the water stays at rest within 2 % of sqrt(g H).
-        l0 = 0.02
+        l0 = 0.01
         folder = variants.run("hydrostatic3D", l0=l0, end_time=0.3)
         m = caseMetrics.hydrostatic(folder, caseMetrics.HYDROSTATIC3D_DEPTH)
         surfaceOffset = l0 / 2 / caseMetrics.HYDROSTATIC3D_DEPTH

@@ -71,7 +71,7 @@ LOST_LIMIT = 0.05          # a run that loses more of its fluid particles is uns
 
 MARTIN_MOYCE_WIDTH = 0.1   # m, column width a of tutorials/damBreakMartinMoyce
 HYDROSTATIC_DEPTH = 0.3    # m, still-water depth of tutorials/hydrostatic
-HYDROSTATIC3D_DEPTH = 0.2  # m, of tutorials/hydrostatic3D
+HYDROSTATIC3D_DEPTH = 0.3  # m, of tutorials/hydrostatic3D
 HYDROSTATIC_RHO = 1000.0
 SLOSHING_SMOOTHING = 0.1  # s, against the wave gauges' one-particle jitter; the period is 1.3 s
 # s, the wall pressure's low-pass (as the dam break's, 17 ms there): longer than single-step
