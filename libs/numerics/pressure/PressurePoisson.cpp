@@ -85,11 +85,14 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
     for (std::size_t row = 0; row < rows; ++row) {
         rowStart[row + 1] += rowStart[row];
     }
-    std::vector<int>& columns = system.scratch.columns;
-    std::vector<scalar>& values = system.scratch.values;
+    // The rows go straight into the matrix's storage at their upper bounds, so that the
+    // matrix is held once (a copy would cost 12 bytes an entry, a tenth of a particle's).
+    SparseMatrix& A = system.matrix;
+    A.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));  // keeps its storage
+    A.resizeNonZeros(rowStart[rows]);
+    int* const columns = A.innerIndexPtr();
+    scalar* const values = A.valuePtr();
     std::vector<int>& used = system.scratch.used;
-    columns.resize(static_cast<std::size_t>(rowStart[rows]));
-    values.resize(columns.size());
     used.resize(rows);
     system.source.resize(static_cast<Eigen::Index>(rows));
 
@@ -140,20 +143,20 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
         }
     }
 
-    // The rows packed into compressed storage, the copies on the threads.
-    SparseMatrix& A = system.matrix;
-    A.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(rows));  // keeps its storage
-    int* outer = A.outerIndexPtr();
-    outer[0] = 0;
+    // Rows whose entries merged (Neumann walls sharing a partner) leave gaps: moved down in
+    // row order, each row to at most its own start, so no row overwrites one not yet moved.
+    int* const outer = A.outerIndexPtr();
+    int at = 0;
     for (std::size_t row = 0; row < rows; ++row) {
-        outer[row + 1] = outer[row] + used[row];
+        if (at != rowStart[row]) {
+            std::copy_n(columns + rowStart[row], used[row], columns + at);
+            std::copy_n(values + rowStart[row], used[row], values + at);
+        }
+        outer[row] = at;
+        at += used[row];
     }
-    A.resizeNonZeros(outer[rows]);
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(rows) > parallelThreshold)
-    for (std::ptrdiff_t row = 0; row < static_cast<std::ptrdiff_t>(rows); ++row) {
-        std::copy_n(columns.begin() + rowStart[row], used[row], A.innerIndexPtr() + outer[row]);
-        std::copy_n(values.begin() + rowStart[row], used[row], A.valuePtr() + outer[row]);
-    }
+    outer[rows] = at;
+    A.resizeNonZeros(at);
 }
 
 } // namespace mps::numerics

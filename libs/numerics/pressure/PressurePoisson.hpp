@@ -47,13 +47,10 @@ struct PressureSystem {
     std::vector<std::uint32_t> particleOf; // per row: the particle
     std::vector<std::int64_t> partnerOf;   // per particle: a Neumann wall's partner, or -1
     std::vector<scalar> wallJump;          // per particle: c_w of p_w = p_f + c_w
-    // The assembly's rows before they are packed into the matrix, kept from step to step so
-    // that no step allocates and zero-fills them again.
+    // The assembly's row bounds, kept from step to step so that no step allocates them again.
     struct Scratch {
-        std::vector<int> rowStart;
-        std::vector<int> used;
-        std::vector<int> columns;
-        std::vector<scalar> values;
+        std::vector<int> rowStart;  // per row: where its entries start, at most one per neighbour
+        std::vector<int> used;      // per row: its entries once those of one column are summed
     } scratch;
 
     std::size_t size() const { return particleOf.size(); }
