@@ -85,12 +85,14 @@ TEST_CASE("collision keeps two approaching particles apart", "[solver][models][c
                                                   << without.minPairDistance);
     REQUIRE(with.exitCode == 0);
     REQUIRE(without.exitCode == 0);
-    CHECK(with.minPairDistance > 0.3 * 0.9);  // rmin = 0.3 l0
+    CHECK(with.minPairDistance > 0.85 * 0.9);  // rmin = 0.85 l0
     CHECK(without.minPairDistance < 0.1);     // nothing else stops isolated particles
 }
 
 // Issue 16: standard MPS codes run a dam break without shifting, and so must the default
-// method. Shifting still keeps the pairs nearer the lattice spacing.
+// method. The collision at 0.85 l0 keeps the pairs apart without it (measured 0.71 l0 at
+// the closest); shifting, which also undoes the approach of pairs closer than 0.99 l0 after
+// the pressure step, keeps them nearer the lattice spacing still (0.85 l0).
 TEST_CASE("without shifting the coarse dam break runs through the impact; shifting keeps pairs apart",
           "[solver][models][shifting]")
 {
@@ -108,8 +110,8 @@ TEST_CASE("without shifting the coarse dam break runs through the impact; shifti
     REQUIRE(with.exitCode == 0);
     REQUIRE(without.exitCode == 0);
     CHECK_THAT(without.log, Catch::Contains("Particles removed (left the domain): 0,"));
-    CHECK(with.minPairDistance > 0.5);
-    CHECK(with.minPairDistance > without.minPairDistance + 0.2);
+    CHECK(without.minPairDistance > 0.6);
+    CHECK(with.minPairDistance > without.minPairDistance + 0.1);
 }
 
 TEST_CASE("density error compensation pulls a compressed block back towards n0", "[solver][models][ecs]")

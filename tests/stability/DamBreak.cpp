@@ -44,18 +44,15 @@ TEST_CASE("dam break: stable, nothing lost, no energy gain, bounded speed", "[st
     test::checkUnforcedFlowBounds(damBreak());
 }
 
-// Issue 16: standard MPS codes run this case without shifting, so must the default method.
-// Measured 21 December 2026 with the default method at the case's l0 = 0.01: nothing is
-// lost to 0.45 s, but the energy is already 2.9 % above the start at 0.2 s and 5 to 6 % by
-// 0.4 s; from 0.457 s particles at the far wall are thrown out at 67 m/s and more, and the
-// runaway check stops the run at 0.569 s with 181 of the 1800 particles out (178 of them
-// through the walls). An open target, [!mayfail].
-TEST_CASE("dam break without shifting: nothing lost to 0.6 s (open target)",
-          "[stability][damBreak][noShifting][!mayfail]")
+// Issue 16: standard MPS codes run this case without shifting, so must the default method:
+// the collision at 0.85 l0 (collisionCoeffs rmin) stops pairs closing in, which the
+// corrected gradient does not repel. At the case's own l0 = 0.01, to 0.6 s (through the
+// impact and the run-up), every bound of the shifted run.
+TEST_CASE("dam break without shifting: stable, nothing lost to 0.6 s, no energy gain, bounded speed",
+          "[stability][damBreak][noShifting]")
 {
-    const auto& run = test::stabilityRun("damBreak", {"-time", "0.342857", "-without", "shifting"});
-    test::checkStableRun(run);
-    test::checkNoParticleLost(run);
+    test::checkUnforcedFlowBounds(
+        test::stabilityRun("damBreak", {"-time", "0.342857", "-without", "shifting"}));
 }
 
 TEST_CASE("dam break over a wedge: stable, nothing lost, no energy gain, bounded speed", "[stability][wedge]")

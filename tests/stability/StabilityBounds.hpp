@@ -4,7 +4,7 @@
 //     asserts those the solver meets and an open target it does not yet meet is a separate,
 //     `[!mayfail]` test case with the same physical bound (docs/stability.md):
 //     - a stable run: it ends normally with finite figures, no two particles come closer
-//       than collision's rmin = 0.3 l0, every pressure solve converges, and the mean number
+//       than 0.3 l0 (the paper's collision distance: closer pairs are clusters), every pressure solve converges, and the mean number
 //       density error of interior particles stays below 5 % (beyond that the
 //       "incompressible" water has visibly lost volume);
 //     - no particle lost: the cases' domains are open above their open tops (a splash
@@ -24,7 +24,7 @@
 
 namespace mps::test {
 
-constexpr scalar pairDistanceFloor = 0.3;       // in l0: collisionCoeffs rmin
+constexpr scalar pairDistanceFloor = 0.3;       // in l0: the paper's collisionCoeffs rmin
 constexpr scalar meanDensityErrorBound = 0.05;  // |n* - n0| / n0, interior mean over the run
 constexpr scalar energyGainTolerance = 0.02;    // of the initial total energy
 

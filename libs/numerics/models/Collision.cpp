@@ -7,7 +7,7 @@
 namespace mps::numerics {
 
 Collision::Collision(const ModelSetup& setup)
-    : rmin_(setup.coeffs.getOrDefault<scalar>("rmin", 0.3) * setup.kernel.l0)
+    : rmin_(setup.coeffs.getOrDefault<scalar>("rmin", 0.85) * setup.kernel.l0)
 {
     setup.coeffs.checkKeywords({"rmin"});
     if (!(rmin_ > 0)) {

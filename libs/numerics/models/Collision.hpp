@@ -12,8 +12,15 @@
 //     (the tangential one cannot close the gap). Corrections are computed from the
 //     velocities at the start of the stage and then applied together.
 //
+//     rmin is 0.85 l0 by default, the distance of the standard MPS collision (Koshizuka's,
+//     and PolyMPS's): the corrected gradient exerts no repulsion between two particles in
+//     a uniform pressure, so a pair closing below the lattice spacing is stopped only
+//     here. At the paper's 0.3 l0 (etc/caseDicts/paper) nothing stops it before it is
+//     nearly on top of the other, and without shifting still water breaks up within a
+//     second (docs/solver.md, "The default method").
+//
 // Usage
-//     constant/mpsModels:  models (gravity collision);  collisionCoeffs { rmin 0.3; }  // l0
+//     constant/mpsModels:  models (gravity collision);  collisionCoeffs { rmin 0.85; }  // l0
 
 #include "numerics/models/ModelTable.hpp"
 
