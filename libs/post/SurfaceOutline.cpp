@@ -2,8 +2,6 @@
 
 #include "core/Error.hpp"
 
-#include <algorithm>
-#include <charconv>
 #include <fstream>
 #include <iomanip>
 
@@ -178,29 +176,6 @@ void writeOutlineVtp(const SurfaceOutline& outline, const std::filesystem::path&
         << "  </PolyData>\n"
         << "</VTKFile>\n";
     checkWritten(out, file);
-}
-
-void writeTimeSeries(const std::filesystem::path& folder, const std::string& file)
-{
-    std::vector<std::pair<scalar, std::string>> entries;
-    for (const auto& item : std::filesystem::directory_iterator(folder)) {
-        const std::string name = item.path().filename().string();
-        scalar time = 0;
-        const auto [end, failure] = std::from_chars(name.data(), name.data() + name.size(), time);
-        if (failure == std::errc() && end == name.data() + name.size() && std::filesystem::exists(item.path() / file)) {
-            entries.emplace_back(time, name);
-        }
-    }
-    std::sort(entries.begin(), entries.end());
-    const auto index = folder / (file + ".series");
-    auto out = openForWriting(index, 17);
-    out << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-        out << "    { \"name\" : \"" << entries[k].second << "/" << file << "\", \"time\" : "
-            << entries[k].first << " }" << (k + 1 < entries.size() ? "," : "") << '\n';
-    }
-    out << "  ]\n}\n";
-    checkWritten(out, index);
 }
 
 } // namespace mps::post

@@ -18,7 +18,6 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <string>
 #include <vector>
 
 namespace mps::post {
@@ -36,10 +35,5 @@ void writeOutlineCsv(const SurfaceOutline& outline, const std::filesystem::path&
 // VTK XML PolyData (ascii): chains of two or more points as lines, single points as vertices,
 // with a `chain` cell-data array.
 void writeOutlineVtp(const SurfaceOutline& outline, const std::filesystem::path& file, int precision);
-
-// `folder`/<file>.series, the index ParaView opens as one animated data set: every
-// `folder`/<time>/<file> present (outline.vtp, surface.vtp), by time (so earlier runs'
-// files stay listed).
-void writeTimeSeries(const std::filesystem::path& folder, const std::string& file);
 
 } // namespace mps::post

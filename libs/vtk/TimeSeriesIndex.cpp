@@ -67,14 +67,14 @@ std::string roundTripNumber(scalar value)
     return std::string(buffer.data(), result.ptr);
 }
 
-TimeSeriesIndex::TimeSeriesIndex(std::filesystem::path folder, std::string name)
-    : folder_(std::move(folder)), name_(std::move(name))
+TimeSeriesIndex::TimeSeriesIndex(std::filesystem::path folder, std::string name, std::string extension)
+    : folder_(std::move(folder)), name_(std::move(name)), extension_(std::move(extension))
 {
 }
 
-TimeSeriesIndex TimeSeriesIndex::read(std::filesystem::path folder, std::string name)
+TimeSeriesIndex TimeSeriesIndex::read(std::filesystem::path folder, std::string name, std::string extension)
 {
-    TimeSeriesIndex index(std::move(folder), std::move(name));
+    TimeSeriesIndex index(std::move(folder), std::move(name), std::move(extension));
     if (std::filesystem::exists(index.seriesFile())) {
         index.readSeries();
     } else if (std::filesystem::exists(index.pvdFile())) {

@@ -1,9 +1,10 @@
 #pragma once
 // Description
-//     The two files that make ParaView open a folder of .vtu files as one animated data
-//     set, both listing (file, physical time) pairs sorted by time, files relative to the
-//     index's own folder:
-//       <name>.vtu.series  ParaView's JSON file series
+//     The two files that make ParaView open a folder of VTK XML files (.vtu by default;
+//     .vtp for mpsFreeSurface's outlines and water surfaces) as one animated data set, both
+//     listing (file, physical time) pairs sorted by time, files relative to the index's own
+//     folder:
+//       <name>.vtu.series  ParaView's JSON file series (<name>.vtp.series for .vtp files)
 //                          {"file-series-version": "1.0", "files": [{"name": ..., "time": ...}]}
 //       <name>.pvd         a VTKFile of type Collection with one DataSet (timestep, file) each
 //     Times are written as the shortest decimal that reads back to the same double, so
@@ -35,14 +36,15 @@ struct TimeSeriesEntry {
 
 class TimeSeriesIndex {
 public:
-    // An empty index for <folder>/<name>.vtu.series and <folder>/<name>.pvd.
-    TimeSeriesIndex(std::filesystem::path folder, std::string name);
+    // An empty index for <folder>/<name>.<extension>.series and <folder>/<name>.pvd, the
+    // extension that of the files it lists.
+    TimeSeriesIndex(std::filesystem::path folder, std::string name, std::string extension = "vtu");
 
     // The index as on disk; a file that exists but cannot be parsed is an Error naming it
     // (rather than silently forgetting what it listed).
-    static TimeSeriesIndex read(std::filesystem::path folder, std::string name);
+    static TimeSeriesIndex read(std::filesystem::path folder, std::string name, std::string extension = "vtu");
 
-    std::filesystem::path seriesFile() const { return folder_ / (name_ + ".vtu.series"); }
+    std::filesystem::path seriesFile() const { return folder_ / (name_ + "." + extension_ + ".series"); }
     std::filesystem::path pvdFile() const { return folder_ / (name_ + ".pvd"); }
 
     // Adds an entry, replacing any with the same file or the same time (ParaView shows one
@@ -62,6 +64,7 @@ private:
 
     std::filesystem::path folder_;
     std::string name_;
+    std::string extension_;
     std::vector<TimeSeriesEntry> entries_;
 };
 

@@ -12,12 +12,14 @@
 //       lets both methods be compared side by side;
 //     - writes the surface as an ordered outline (post/SurfaceOutline.hpp) to
 //       postProcessing/freeSurface/<time>/outline.csv and outline.vtp (points in 3D),
-//       indexed by postProcessing/freeSurface/outline.vtp.series for ParaView;
+//       indexed by postProcessing/freeSurface/outline.vtp.series and outline.pvd for
+//       ParaView (vtk/TimeSeriesIndex.hpp);
 //     - appends the surge front and the column height at the left wall
 //       (post/SurgeFront.hpp) to postProcessing/freeSurface/<first time>/surgeFront
 //       (`# Time front height`, the probes layout);
 //     - in 3D, the water as a closed triangle mesh (vtk/WaterSurface.hpp) to
-//       postProcessing/freeSurface/<time>/surface.vtp, indexed by surface.vtp.series.
+//       postProcessing/freeSurface/<time>/surface.vtp, indexed by surface.vtp.series and
+//       surface.pvd.
 //
 // Usage
 //     mpsFreeSurface [-case DIR] [-time '0.1,0.2:0.5'] [-latestTime] [-noZero]
@@ -34,6 +36,7 @@
 #include "post/SurfaceOutline.hpp"
 #include "post/SurgeFront.hpp"
 #include "post/SurgeFrontFunction.hpp"
+#include "vtk/TimeSeriesIndex.hpp"
 #include "vtk/WaterSurface.hpp"
 
 #include <filesystem>
@@ -83,6 +86,9 @@ int main(int argc, char* argv[])
         auto frontFile = mps::post::newSurgeFrontFile(output / selected.front().name / "surgeFront",
                                                 control.writePrecision);
         const mps::post::SurgeFrontSettings frontSettings{lattice.dimension, lattice.l0, 0};
+        // The indexes keep the times earlier runs wrote.
+        auto outlines = mps::vtk::TimeSeriesIndex::read(output, "outline", "vtp");
+        auto surfaces = mps::vtk::TimeSeriesIndex::read(output, "surface", "vtp");
 
         for (const auto& time : selected) {
             auto particles = mps::readTimeFolder(simulationCase, time.name);
@@ -101,6 +107,7 @@ int main(int argc, char* argv[])
             const auto outline = mps::post::orderSurface(particles, flags, lattice.dimension, 2.1 * lattice.l0);
             mps::post::writeOutlineCsv(outline, output / time.name / "outline.csv", control.writePrecision);
             mps::post::writeOutlineVtp(outline, output / time.name / "outline.vtp", control.writePrecision);
+            outlines.insert(time.name + "/outline.vtp", value);
 
             std::string meshNote;
             if (lattice.dimension == 3) {
@@ -112,6 +119,7 @@ int main(int argc, char* argv[])
                 }
                 const auto mesh = mps::vtk::waterSurface(fluid, lattice.l0);
                 mps::vtk::writeWaterSurface(mesh, output / time.name / "surface.vtp");
+                surfaces.insert(time.name + "/surface.vtp", value);
                 const auto size = mps::vtk::measure(mesh);
                 meshNote = ", water surface " + std::to_string(size.triangles) + " triangles enclosing " +
                            std::to_string(size.volume) + " m3";
@@ -127,9 +135,11 @@ int main(int argc, char* argv[])
                          outlineNote + ", front " + std::to_string(front.front) + " m, height " +
                          std::to_string(front.height) + " m" + meshNote);
         }
-        mps::post::writeTimeSeries(output, "outline.vtp");
+        outlines.removeMissing();
+        outlines.write();
         if (lattice.dimension == 3) {
-            mps::post::writeTimeSeries(output, "surface.vtp");
+            surfaces.removeMissing();
+            surfaces.write();
         }
     });
 }
