@@ -4,18 +4,23 @@
 
 namespace mps::numerics {
 
-void predict(ParticleFields& particles, scalar deltaT, const Vector& bodyForce,
-             std::span<const Vector> acceleration)
+void predict(ParticleFields& particles, Mask fluid, scalar deltaT, const Vector& bodyForce,
+             std::span<const Vector> acceleration, std::span<Vector> startPositions)
 {
     auto& x = particles.position();
     auto& u = particles.U();
-    const auto& types = particles.type();
-    const auto count = static_cast<std::ptrdiff_t>(types.size());
-#pragma omp parallel for schedule(static) if (count > parallelThreshold)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
-        if (types[i] == static_cast<label>(ParticleType::fluid)) {
-            u[i] += deltaT * (bodyForce + (acceleration.empty() ? Vector::Zero() : acceleration[i]));
-            x[i] += deltaT * u[i];
+    const auto count = static_cast<std::ptrdiff_t>(x.size());
+    // Split by the fluid particles, as the correction and shifting split theirs, so that each
+    // thread updates the positions and velocities it wrote last.
+#pragma omp parallel if (count > parallelThreshold)
+    {
+        const auto [begin, end] = balancedRange(count, fluid);
+        for (std::ptrdiff_t i = begin; i < end; ++i) {
+            startPositions[i] = x[i];
+            if (fluid[i]) {
+                u[i] += deltaT * (bodyForce + (acceleration.empty() ? Vector::Zero() : acceleration[i]));
+                x[i] += deltaT * u[i];
+            }
         }
     }
 }

@@ -447,8 +447,8 @@ void MpsSolver::predict()
     // Body forces at mid-step: second order for a time-dependent frame acceleration.
     bodyForce_ = models_->bodyForce(runTime_.oldValue() + 0.5 * runTime_.deltaT());
     const auto scope = timers_.measure(TimedStage::prediction);
-    startPositions_ = particles_.position();
-    numerics::predict(particles_, runTime_.deltaT(), bodyForce_, acceleration_);
+    startPositions_.resize(particles_.size());
+    numerics::predict(particles_, walls_->fluid(), runTime_.deltaT(), bodyForce_, acceleration_, startPositions_);
     if (parallel_) {
         parallel_->update(particles_, {"position", "U"});
     }
