@@ -94,6 +94,14 @@ TEST_CASE("a domain that leaves out fluid of the start is refused", "[solver][ba
        "particle", spec);
 }
 
+TEST_CASE("the free surface's neighbour count is a fraction", "[solver][bad]")
+{
+    expectFailure("neighbourCount", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "freeSurfaceCoeffs { neighbours 1.1; }\n";
+    }, "keyword 'neighbours' in dictionary 'mpsSchemes.freeSurfaceCoeffs': neighbours is a fraction of a full "
+       "neighbourhood, in [0, 1] (0: no count)");
+}
+
 TEST_CASE("the pressure equation needs a source", "[solver][bad]")
 {
     expectFailure("noSource", [](test::CaseFiles& f) {

@@ -50,6 +50,22 @@ class Tutorials(unittest.TestCase):
             self.assertLess(abs(error), 0.05)
         self.assertLess(m_with["speedRms"], 0.5 * m_without["speedRms"])
 
+    def test_hydrostatic_fine_stays_at_rest(self):
+        # At l0 = 0.005 (4800 fluid particles) to 1.6 s: without the free surface's neighbour
+        # count a pair drawn apart beside the bed sensor became a p = 0 hole after 1.25 s and
+        # the sensor read 0 to 3 rho g H. Every bed sample after 0.5 s stays within 0.5 % of
+        # rho g H of the first fluid layer's hydrostatic pressure, rho g (H - l0) (the top
+        # layer's p = 0 sits l0/2 below the water's top, the sensor l0/2 above the bed).
+        l0 = 0.005
+        folder = variants.run("hydrostatic", l0=l0, end_time=1.6)
+        depth = caseMetrics.HYDROSTATIC_DEPTH
+        t, (bed,) = readers.sampler_series(folder, "bed", "p")
+        expected = 1 - l0 / depth
+        late = [p / (caseMetrics.HYDROSTATIC_RHO * caseMetrics.G * depth) for tk, p in zip(t, bed) if tk >= 0.5]
+        self.assertGreater(len(late), 100)
+        self.assertLess(max(abs(p - expected) for p in late), 0.005)
+        self.assertLess(caseMetrics.hydrostatic(folder)["speedRms"], 0.02 * math.sqrt(caseMetrics.G * depth))
+
     def test_hydrostatic_pressure(self):
         # 0.3 s: the still tank settles after about 0.1 s.
         folder = variants.run("hydrostatic", l0=0.01, end_time=0.3)

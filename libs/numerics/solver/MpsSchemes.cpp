@@ -62,9 +62,9 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
             throw coeffs->error("points", "the covered circle needs at least 8 points, not " +
                                               std::to_string(s.freeSurface.points));
         }
-        s.freeSurface.neighbours = coeffs->getOrDefault<scalar>("neighbours", 0);
-        if (coeffs->found("neighbours") && !(s.freeSurface.neighbours > 0 && s.freeSurface.neighbours <= 1)) {
-            throw coeffs->error("neighbours", "neighbours is a fraction of a full neighbourhood, in (0, 1]");
+        s.freeSurface.neighbours = coeffs->getOrDefault<scalar>("neighbours", s.freeSurface.neighbours);
+        if (!(s.freeSurface.neighbours >= 0 && s.freeSurface.neighbours <= 1)) {
+            throw coeffs->error("neighbours", "neighbours is a fraction of a full neighbourhood, in [0, 1] (0: no count)");
         }
         if (coeffs->found("neighbourRadius")) {
             s.freeSurface.neighbourRadius = supportRadius(*coeffs, "neighbourRadius", 0);

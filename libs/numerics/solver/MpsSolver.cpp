@@ -263,7 +263,11 @@ void MpsSolver::logSetup()
       << kernel_.lambdaLaplacian / (kernel_.l0 * kernel_.l0) << ")\n";
     s << "Schemes: gradient " << gradientSchemes().nameOf(schemes_.gradient)
       << (schemes_.gradientCorrection ? " (corrective matrix)" : "") << ", freeSurface "
-      << freeSurfaceSchemes().nameOf(schemes_.freeSurface.scheme) << ", wallBoundary "
+      << freeSurfaceSchemes().nameOf(schemes_.freeSurface.scheme);
+    if (schemes_.freeSurface.neighbours > 0) {
+        s << " (interior with " << schemes_.freeSurface.neighbours << " of a full neighbourhood)";
+    }
+    s << ", wallBoundary "
       << WallTreatment::types().nameOf(schemes_.wallBoundary)
       << ", densityErrorCompensation " << (schemes_.densityErrorCompensation ? "yes" : "no")
       << ", clampNegativePressure " << (schemes_.clampNegativePressure ? "yes" : "no")
