@@ -36,13 +36,15 @@ class Threads(unittest.TestCase):
         shutil.rmtree(cls.case, ignore_errors=True)
 
     @classmethod
-    def tool(cls, name, *arguments, threadsVariable=None):
+    def tool(cls, name, *arguments, threadsVariable=None, cores=None):
         env = dict(os.environ, MPS_PROJECT_DIR=PROJECT)
         env.pop("OMP_NUM_THREADS", None)
         if threadsVariable:
             env["OMP_NUM_THREADS"] = threadsVariable
+        # cores: run the tool on that many of this process's cores (its CPU affinity).
+        pin = (lambda: os.sched_setaffinity(0, sorted(os.sched_getaffinity(0))[:cores])) if cores else None
         return subprocess.run([os.path.join(BIN, name), "-case", cls.case] + list(arguments),
-                              capture_output=True, text=True, env=env)
+                              capture_output=True, text=True, env=env, preexec_fn=pin)
 
     def test_solver_log_says_how_many_threads(self):
         done = self.tool("mpsSolve", "-threads", "2")
@@ -60,6 +62,16 @@ class Threads(unittest.TestCase):
         done = self.tool("mpsSolve", "-threads", "2", threadsVariable="1")
         self.assertEqual(done.returncode, 0, done.stderr)
         self.assertRegex(done.stdout, r"Threads: 2\b")
+
+    def test_more_threads_than_cores_run_with_a_warning(self):
+        done = self.tool("mpsSolve", "-threads", "3", cores=1)
+        self.assertEqual(done.returncode, 0, done.stdout[-2000:] + done.stderr)
+        self.assertRegex(done.stdout, r"Threads: 3\b")
+        self.assertIn("3 threads, more than the 1 core(s) this process may run on", done.stdout + done.stderr)
+        # By default the threads follow the cores, and nothing is said.
+        done = self.tool("mpsSolve", cores=1)
+        self.assertRegex(done.stdout, r"Threads: 1\b")
+        self.assertNotIn("more than the", done.stdout + done.stderr)
 
     def test_post_processing_tools_take_threads(self):
         for name in ("mpsProbes", "mpsFreeSurface"):

@@ -14,6 +14,25 @@ namespace {
 
 bool chosen = false;  // -threads was given, or the cores were shared: later calls keep the count
 
+// The count in use, with a warning when it is more than the cores this process may run on:
+// then threads wait at every barrier for a partner the kernel has descheduled.
+int inUse()
+{
+#ifdef _OPENMP
+    const int threads = omp_get_max_threads();
+    const int cores = omp_get_num_procs();  // affinity-aware in libgomp
+    if (threads > cores) {
+        logWarning(std::to_string(threads) + " threads, more than the " + std::to_string(cores) +
+                   " core(s) this process may run on: threads that outnumber the cores wait for "
+                   "each other at every parallel loop (2.7 times slower measured); ask for at most " +
+                   std::to_string(cores));
+    }
+    return threads;
+#else
+    return 1;
+#endif
+}
+
 } // namespace
 
 void addThreadsOption(Application& app)
@@ -40,10 +59,8 @@ int configureThreads(const Arguments& args, int processesOnMachine)
 #ifdef _OPENMP
     omp_set_num_threads(threads);
     chosen = true;
-    return omp_get_max_threads();
-#else
-    return 1;
 #endif
+    return inUse();
 }
 
 int configureThreads()
@@ -52,10 +69,8 @@ int configureThreads()
     if (!chosen && std::getenv("OMP_NUM_THREADS") == nullptr) {
         omp_set_num_threads(omp_get_num_procs());  // affinity-aware in libgomp
     }
-    return omp_get_max_threads();
-#else
-    return 1;
 #endif
+    return inUse();
 }
 
 } // namespace mps::numerics

@@ -5,8 +5,9 @@
 //     machine's, or what taskset, a container or a batch scheduler gives it), as
 //     DualSPHysics and OpenMP programs do. On a machine whose cores are busy with other
 //     work, ask for fewer: a thread that waits for a descheduled partner at every barrier
-//     once made the l0 = 0.005 m dam break 2.7 times slower (docs/validation.md). The
-//     processes of a parallel run on one machine share its cores.
+//     once made the l0 = 0.005 m dam break 2.7 times slower (docs/validation.md). More
+//     threads than the cores available run, with a warning in the log. The processes of a
+//     parallel run on one machine share its cores.
 //
 // Usage
 //     mpsSolve -case damBreak -threads 2          // or: OMP_NUM_THREADS=2 mpsSolve ...
