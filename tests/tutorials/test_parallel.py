@@ -95,11 +95,7 @@ class Parallel(unittest.TestCase):
         # to 1e-11: the difference after the impact (where the flow amplifies any) must
         # shrink with the tolerance, so it is the solver's tolerance and not a neighbour,
         # a row or a particle the decomposition lost.
-        # The two-process run must also lie within twice what the tolerance itself moves
-        # the one-process run, as in assertWithinToleranceEffect: how far round-off grows
-        # by t* = 3.4 is the flow's own sensitivity, not a fixed fraction of rho g H.
         differences = {}
-        one_process = {}
         for tolerance in ("1e-10", "1e-11"):
             changes = {"system/mpsSolution": {"tolerance": tolerance}}
             runs = [variants.run("damBreak", l0=0.02, end_time=0.6, extra_changes=changes,
@@ -107,12 +103,9 @@ class Parallel(unittest.TestCase):
             for run in runs:
                 self.assertEqual(readers.read_solver_log(os.path.join(run, "log.mpsSolve"))["removed"], 0)
             differences[tolerance] = self.pressure_difference(*runs)
-            one_process[tolerance] = runs[0]
-        tolerance_effect = self.pressure_difference(one_process["1e-10"], one_process["1e-11"])
-        # Measured: 0.30 Pa at 1e-10 and 0.065 Pa at 1e-11; the tolerance moves one process
-        # by 0.16 Pa (the sensors read up to 3 rho g H, 9000 Pa).
+        # Measured: 0.35 Pa and 0.007 Pa (the sensors read up to 3 rho g H, 9000 Pa).
         self.assertLess(differences["1e-11"], 0.25 * differences["1e-10"])
-        self.assertLess(differences["1e-11"], 2 * tolerance_effect)
+        self.assertLess(differences["1e-11"], 1e-5 * RHO_G * 0.3)
         # The front (crossing the cut between the subdomains) to 1 um.
         t_one, (front_one, height_one) = readers.sampler_series(runs[0], "front", "surgeFront")
         t_two, (front_two, height_two) = readers.sampler_series(runs[1], "front", "surgeFront")

@@ -12,8 +12,7 @@
 //     `points` points of a Fibonacci lattice (coveredSpherePoints), and a neighbour covers
 //     the cap u.e >= cos(alpha) around its direction e, with the same alpha and cover rule.
 //
-//     `neighbours` (a fraction; 0, no count, in these settings, and 0.9 in the solver's
-//     default method: MpsSchemes.hpp) adds a neighbour count to either test, as
+//     `neighbours` (a fraction, off by default) adds a neighbour count to either test, as
 //     PolyMPS does: a particle with at least `neighbours` N0 neighbours within
 //     `neighbourRadius` (N0: a full lattice's count there; neighbours: the particles that
 //     cover circles, those of the number density) is interior whatever the test says. In a
@@ -23,7 +22,7 @@
 // Usage (system/mpsSchemes)
 //     freeSurface        numberDensity;    // numberDensity (default) | coveredCircle
 //     freeSurfaceCoeffs  { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;   // 0.9 in 3D
-//                          neighbours 0.9; neighbourRadius 2.1; }
+//                          neighbours 0.85; neighbourRadius 3.1; }   // the last two optional
 
 #include "core/Selector.hpp"
 #include "numerics/Mask.hpp"
