@@ -4,9 +4,9 @@
 //     asserts those the solver meets and an open target it does not yet meet is a separate,
 //     `[!mayfail]` test case with the same physical bound (docs/stability.md):
 //     - a stable run: it ends normally with finite figures, no two particles come closer
-//       than 0.3 l0 (the paper's collision distance: closer pairs are clusters), every pressure solve converges, and the mean number
-//       density error of interior particles stays below 5 % (beyond that the
-//       "incompressible" water has visibly lost volume);
+//       than 0.3 l0 (the paper's collision distance: closer pairs are clusters), every
+//       pressure solve converges, and the mean number density error of interior particles
+//       stays below 5 % (beyond that the "incompressible" water has visibly lost volume);
 //     - no particle lost: the cases' domains are open above their open tops (a splash
 //       leaving there is outflow), so a particle lost went through a wall;
 //     - no energy gain where nothing forces the flow: kinetic + potential energy may exceed

@@ -67,7 +67,8 @@ class Threads(unittest.TestCase):
         done = self.tool("mpsSolve", "-threads", "3", cores=1)
         self.assertEqual(done.returncode, 0, done.stdout[-2000:] + done.stderr)
         self.assertRegex(done.stdout, r"Threads: 3\b")
-        self.assertIn("3 threads, more than the 1 core(s) this process may run on", done.stdout + done.stderr)
+        # Once, though mpsSolve and its solver both ask for the count.
+        self.assertEqual((done.stdout + done.stderr).count("3 threads, more than the 1 core(s) this process may run on"), 1)
         # By default the threads follow the cores, and nothing is said.
         done = self.tool("mpsSolve", cores=1)
         self.assertRegex(done.stdout, r"Threads: 1\b")

@@ -66,7 +66,8 @@ class Tutorials(unittest.TestCase):
         late = [p / (caseMetrics.HYDROSTATIC_RHO * caseMetrics.G * depth) for tk, p in zip(t, bed) if tk >= 0.5]
         self.assertGreater(len(late), 100)
         self.assertLess(max(abs(p - expected) for p in late), 0.005)
-        self.assertLess(caseMetrics.hydrostatic(folder)["speedRms"], 0.02 * math.sqrt(caseMetrics.G * depth))
+        m = caseMetrics.hydrostatic(folder)
+        self.assertLess(m["speedRms"], 0.02 * m["speedScale"])
 
     def test_hydrostatic_pressure(self):
         # 0.3 s: the still tank settles after about 0.1 s.

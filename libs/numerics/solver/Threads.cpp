@@ -13,6 +13,7 @@ namespace mps::numerics {
 namespace {
 
 bool chosen = false;  // -threads was given, or the cores were shared: later calls keep the count
+bool warned = false;  // the oversubscription warning is said once, however often the count is asked
 
 // The count in use, with a warning when it is more than the cores this process may run on:
 // then threads wait at every barrier for a partner the kernel has descheduled.
@@ -21,7 +22,8 @@ int inUse()
 #ifdef _OPENMP
     const int threads = omp_get_max_threads();
     const int cores = omp_get_num_procs();  // affinity-aware in libgomp
-    if (threads > cores) {
+    if (threads > cores && !warned) {
+        warned = true;
         logWarning(std::to_string(threads) + " threads, more than the " + std::to_string(cores) +
                    " core(s) this process may run on: threads that outnumber the cores wait for "
                    "each other at every parallel loop (2.7 times slower measured); ask for at most " +
