@@ -138,15 +138,18 @@ void printBanner(const std::string& tool, int argc, char* argv[], const std::str
 void printFatalError(const std::string& message, const SourcePosition& where)
 {
     std::cout << std::flush;
-    std::cerr << "\n--> FATAL ERROR: " << message << '\n';
+    // Composed first and written in one piece: std::cerr writes every insertion at once, and
+    // in a parallel run every process reports the same bad input, so a message written in
+    // pieces interleaves line by line with the other processes' copies.
+    std::string text = "\n--> FATAL ERROR: " + message + '\n';
     if (!where.file.empty()) {
-        std::cerr << "    file: " << where.file;
+        text += "    file: " + where.file;
         if (where.line > 0) {
-            std::cerr << " at line " << where.line;
+            text += " at line " + std::to_string(where.line);
         }
-        std::cerr << ".\n";
+        text += ".\n";
     }
-    std::cerr << std::flush;
+    std::cerr << text << std::flush;
 }
 
 } // namespace
