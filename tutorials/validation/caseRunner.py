@@ -103,8 +103,8 @@ def parallel_environment():
 def run_tool(folder, tool, *arguments, processes=None):
     """Runs one tool on the case, writing log.<tool> and adding its CPU time to cpuTime.json
     (unlike the wall time, it hardly depends on what else the machine runs); a failure
-    raises with the log's end. With `processes`, the tool runs under mpirun with -parallel
-    (its CPU time is then mpirun's and its processes')."""
+    raises with the log from its first fatal error on (else its end). With `processes`, the
+    tool runs under mpirun with -parallel (its CPU time is then mpirun's and its processes')."""
     log_path = os.path.join(folder, "log." + tool)
     command = [tool, "-case", folder] + list(arguments)
     env = tool_environment()
@@ -124,8 +124,12 @@ def run_tool(folder, tool, *arguments, processes=None):
     with open(times_path, "w") as stream:
         json.dump(times, stream, indent=1)
     if status != 0:
+        # From the first fatal error on, else the last lines: under mpirun its own notices
+        # (the abort's, a dozen lines) can push the processes' errors out of a fixed tail.
         with open(log_path) as log:
-            tail = "".join(log.readlines()[-15:])
+            lines = log.readlines()
+        fatal = next((k for k, line in enumerate(lines) if "--> FATAL ERROR" in line), None)
+        tail = "".join(lines[fatal:] if fatal is not None else lines[-15:])
         raise RuntimeError("%s failed on %s (exit code %d); end of %s:\n%s"
                            % (tool, folder, status, log_path, tail))
 
