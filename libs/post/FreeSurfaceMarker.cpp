@@ -23,7 +23,7 @@ std::vector<std::uint8_t> markFreeSurface(const ParticleFields& particles, const
 
     std::vector<std::uint8_t> flags(count, 0);
     numerics::detectFreeSurface(schemes.freeSurface, kernel, list, particles.position(), n, walls->fluid(),
-                                walls->cover(), flags);
+                                walls->cover(), walls->fluid(), flags);
     return flags;
 }
 

@@ -53,7 +53,7 @@ void checkOuterLayerFlagged(int dimension, int side)
         FreeSurfaceSettings settings;
         settings.scheme = scheme;
         std::vector<std::uint8_t> flags(x.size());
-        const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, flags);
+        const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, all, flags);
         INFO(dimension << "D, scheme " << freeSurfaceSchemes().nameOf(scheme));
         CHECK(count == outerCount);
         std::size_t wrong = 0;
@@ -91,11 +91,11 @@ TEST_CASE("the covered circle is uncovered by a neighbour farther than the cover
     std::vector<std::uint8_t> candidates(x.size(), 0);
     candidates[0] = 1;
     std::vector<std::uint8_t> flags(x.size());
-    CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, test::allOf(x.size()), flags) == 0);
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, test::allOf(x.size()), test::allOf(x.size()), flags) == 0);
     // Without the neighbours at 60, 90 and 120 deg the point (0, 1) is 1.0 from the nearest.
     std::vector<std::uint8_t> cover = test::allOf(x.size());
     cover[3] = cover[4] = cover[5] = 0;
-    CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, cover, flags) == 1);
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, candidates, cover, test::allOf(x.size()), flags) == 1);
     CHECK(flags[0] == 1);
 }
 
@@ -154,7 +154,7 @@ void checkAgainstPointByPoint(int dimension, int points, scalar disorder)
     std::vector<scalar> n(kept.size(), kernel.n0);
     const auto all = test::allOf(kept.size());
     std::vector<std::uint8_t> flags(kept.size());
-    detectFreeSurface(settings, kernel, list, kept, n, all, all, flags);
+    detectFreeSurface(settings, kernel, list, kept, n, all, all, all, flags);
     const std::vector<Vector> directions = dimension == 2 ? circlePoints(points) : coveredSpherePoints(points);
     std::size_t disagreements = 0;
     std::size_t surface = 0;
@@ -193,21 +193,27 @@ TEST_CASE("the neighbour count keeps a well-surrounded particle with a low n off
     FreeSurfaceSettings settings;
     settings.scheme = FreeSurfaceScheme::numberDensity;
     std::vector<std::uint8_t> flags(x.size());
-    CHECK(detectFreeSurface(settings, kernel, list, x, n, all, all, flags) == std::size_t(4 * side - 4 + 1));
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, all, all, all, flags) == std::size_t(4 * side - 4 + 1));
     CHECK(flags[inside]);
 
     // 85 % of the 28 neighbours a full lattice has within 3.1 l0: the dipped particle has all
     // 28; the outer ring at most 20 (a side's row), so it stays on the surface.
     settings.neighbours = 0.85;
     settings.neighbourRadius = 3.1;
-    CHECK(detectFreeSurface(settings, kernel, list, x, n, all, all, flags) == std::size_t(4 * side - 4));
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, all, all, all, flags) == std::size_t(4 * side - 4));
     CHECK_FALSE(flags[inside]);
     for (int a = 0; a < side; ++a) {
         CHECK(flags[a]);  // the bottom row
     }
+    // Only fluid particles are kept by the count: as a wall particle the dipped one is on the
+    // surface again.
+    std::vector<std::uint8_t> fluid = all;
+    fluid[inside] = 0;
+    CHECK(detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, flags) == std::size_t(4 * side - 4 + 1));
+    CHECK(flags[inside]);
     // The count reaches no further than the neighbour list.
     settings.neighbourRadius = 4.5;
-    CHECK_THROWS_WITH(detectFreeSurface(settings, kernel, list, x, n, all, all, flags),
+    CHECK_THROWS_WITH(detectFreeSurface(settings, kernel, list, x, n, all, all, all, flags),
                       Catch::Contains("neighbourRadius must not exceed the largest support radius"));
 }
 

@@ -50,16 +50,15 @@ class Tutorials(unittest.TestCase):
             self.assertLess(abs(error), 0.05)
         self.assertLess(m_with["speedRms"], 0.5 * m_without["speedRms"])
 
-    def test_hydrostatic_fine_stays_at_rest_with_the_neighbour_count(self):
+    def test_hydrostatic_fine_stays_at_rest(self):
         # At l0 = 0.005 (4800 fluid particles) to 1.6 s: without the free surface's neighbour
-        # count (not the default) a pair drawn apart beside the bed sensor becomes a p = 0
-        # hole after 1.25 s and the sensor reads 0 to 3 rho g H. With `neighbours 0.9` every
-        # bed sample after 0.5 s stays within 0.5 % of rho g H of the first fluid layer's
+        # count (`neighbours 0`) a pair drawn apart beside the bed sensor becomes a p = 0 hole
+        # after 1.25 s and the sensor reads 0 to 3 rho g H. With the default count every bed
+        # sample after 0.5 s stays within 0.5 % of rho g H of the first fluid layer's
         # hydrostatic pressure, rho g (H - l0) (the top layer's p = 0 sits l0/2 below the
         # water's top, the sensor l0/2 above the bed); without it the largest error is 1.32.
         l0 = 0.005
-        count = {"system/mpsSchemes": variants.appended("freeSurfaceCoeffs { neighbours 0.9; }\n")}
-        folder = variants.run("hydrostatic", l0=l0, end_time=1.6, extra_changes=count, label="neighbourCount")
+        folder = variants.run("hydrostatic", l0=l0, end_time=1.6)
         depth = caseMetrics.HYDROSTATIC_DEPTH
         t, (bed,) = readers.sampler_series(folder, "bed", "p")
         expected = 1 - l0 / depth

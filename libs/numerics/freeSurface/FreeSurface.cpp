@@ -151,10 +151,11 @@ bool sphereUncovered(std::size_t i, const NeighbourList& list, std::span<const V
 
 namespace {
 
-// Clears the flags of the particles with at least settings.neighbours N0 neighbours in
-// `counted` within the count radius.
+// Clears the flags of the particles in `keepable` with at least settings.neighbours N0
+// neighbours in `counted` within the count radius.
 std::size_t keepWellSurrounded(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
-                               const NeighbourList& list, Mask counted, std::span<std::uint8_t> flags)
+                               const NeighbourList& list, Mask keepable, Mask counted,
+                               std::span<std::uint8_t> flags)
 {
     const scalar radiusInL0 =
         settings.neighbourRadius > 0 ? settings.neighbourRadius : kernel.reNumberDensity / kernel.l0;
@@ -168,7 +169,7 @@ std::size_t keepWellSurrounded(const FreeSurfaceSettings& settings, const Kernel
     std::size_t surface = 0;
 #pragma omp parallel for reduction(+ : surface) schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        if (flags[i]) {
+        if (flags[i] && keepable[i]) {
             int neighbours = 0;
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 neighbours += list.distances[k] < radius && counted[list.indices[k]];
@@ -245,11 +246,11 @@ std::vector<Vector> coveredSpherePoints(int points)
 
 std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
                               const NeighbourList& list, std::span<const Vector> positions,
-                              std::span<const scalar> n, Mask candidates, Mask coverMask,
+                              std::span<const scalar> n, Mask candidates, Mask coverMask, Mask fluid,
                               std::span<std::uint8_t> flags)
 {
     const std::size_t surface = detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
-    return settings.neighbours > 0 ? keepWellSurrounded(settings, kernel, list, coverMask, flags) : surface;
+    return settings.neighbours > 0 ? keepWellSurrounded(settings, kernel, list, fluid, coverMask, flags) : surface;
 }
 
 } // namespace mps::numerics

@@ -12,17 +12,20 @@
 //     `points` points of a Fibonacci lattice (coveredSpherePoints), and a neighbour covers
 //     the cap u.e >= cos(alpha) around its direction e, with the same alpha and cover rule.
 //
-//     `neighbours` (a fraction, off by default) adds a neighbour count to either test, as
-//     PolyMPS does: a particle with at least `neighbours` N0 neighbours within
+//     `neighbours` (a fraction; 0, no count, in these settings, and 0.9 in the solver's
+//     default method: MpsSchemes.hpp) adds a neighbour count to either test, as PolyMPS
+//     does: a fluid particle with at least `neighbours` N0 neighbours within
 //     `neighbourRadius` (N0: a full lattice's count there; neighbours: the particles that
-//     cover circles, those of the number density) is interior whatever the test says. In a
-//     disordered impact region n* dips below beta n0 for a step at particles that are well
-//     inside the water; the count keeps them from becoming p = 0 holes.
+//     cover circles, those of the number density) is interior whatever the test says. Where
+//     water is drawn apart, n* dips below beta n0 for a step at particles well inside it;
+//     the count keeps them from becoming p = 0 holes. Wall particles keep the plain test:
+//     half a wall particle's neighbourhood is its own wall, so the count would keep it
+//     interior while the water draws away from it (a rising body's bottom).
 //
 // Usage (system/mpsSchemes)
 //     freeSurface        numberDensity;    // numberDensity (default) | coveredCircle
 //     freeSurfaceCoeffs  { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;   // 0.9 in 3D
-//                          neighbours 0.85; neighbourRadius 3.1; }   // the last two optional
+//                          neighbours 0.9; neighbourRadius 2.1; }
 
 #include "core/Selector.hpp"
 #include "numerics/Mask.hpp"
@@ -58,10 +61,11 @@ std::vector<Vector> coveredSpherePoints(int points);
 
 // Sets flags[i] = 1 for each candidate particle found on the free surface, 0 otherwise.
 // `n` is the number density (numberDensity test); `coverMask` the particles that may cover
-// a circle (coveredCircle test). Returns the number of free-surface particles.
+// a circle (coveredCircle test) and that the neighbour count counts; `fluid` the particles
+// the count may keep interior. Returns the number of free-surface particles.
 std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
                               const NeighbourList& list, std::span<const Vector> positions,
-                              std::span<const scalar> n, Mask candidates, Mask coverMask,
+                              std::span<const scalar> n, Mask candidates, Mask coverMask, Mask fluid,
                               std::span<std::uint8_t> flags);
 
 } // namespace mps::numerics

@@ -34,13 +34,14 @@
 //     least 1 l0 from any particle of its own row (clearly uncovered). In 3D the circle is
 //     a sphere (numerics/freeSurface/FreeSurface.hpp) and coverRadius 0.9 l0 by default:
 //     on a cubic lattice the sphere's worst point is 0.765 l0 from every neighbour.
-//     `neighbours` (off by default, 0) keeps interior every particle with at least that
+//     `neighbours` (default 0.9) keeps interior every fluid particle with at least that
 //     fraction of a full lattice's neighbours within `neighbourRadius` (default the
-//     number-density radius, 2.1 l0); 0.9 asks 11 of 12 in 2D, 29 of 32 in 3D, clear of a
-//     wall corner's 27. It keeps a pair drawn apart inside still water (n* below beta n0 for
-//     a step) from becoming a p = 0 hole (the 2D tank at l0 = 0.005 m breaks up at its bed
-//     after 1.25 s without it), but a floating box's heave comes out overdamped with it, so
-//     it is not the default (docs/history.md, "Issue 16, eighth measurements").
+//     number-density radius, 2.1 l0): 11 of 12 in 2D, 29 of 32 in 3D, clear of a wall
+//     corner's 27. Without it a pair drawn apart inside still water (n* below beta n0 for a
+//     step) becomes a p = 0 hole that sucks its neighbours in: the 2D tank at l0 = 0.005 m
+//     broke up at its bed after 1.25 s. Wall particles keep the plain test: with the count
+//     on them too a floating box's heave came out overdamped (docs/history.md, "Issue 16,
+//     eighth measurements"). `neighbours 0` is the plain test (the paper's).
 //
 //     wallBoundary: `neumann` (the paper's) gives the single wall layer the
 //     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
@@ -85,8 +86,8 @@
 //     gradient                  hydrostaticMinimumPressure;   // standard | minimumPressure | hydrostaticMinimumPressure
 //     gradientCorrection        yes;
 //     freeSurface               numberDensity;     // numberDensity | coveredCircle
-//     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360; }
-//                               // optional in it: neighbours 0.9; neighbourRadius 2.1; (FreeSurface.hpp)
+//     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;
+//                                 neighbours 0.9; neighbourRadius 2.1; }
 //     wallBoundary              dummyParticles;    // neumann | neumannLayers | dummyParticles
 //     densityErrorCompensation  yes;
 //     clampNegativePressure     yes;
@@ -114,7 +115,7 @@ struct MpsSchemes {
     SupportRadii radii;
     GradientScheme gradient = GradientScheme::hydrostaticMinimumPressure;
     bool gradientCorrection = true;  // Khayyer & Gotoh corrective matrix
-    FreeSurfaceSettings freeSurface;
+    FreeSurfaceSettings freeSurface{.neighbours = 0.9};
     WallTreatment::Constructor::Function wallBoundary = nullptr;  // read() sets it (default dummyParticles)
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;

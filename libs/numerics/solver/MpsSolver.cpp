@@ -482,7 +482,7 @@ void MpsSolver::detectFreeSurface()
     const auto scope = timers_.measure(TimedStage::freeSurface);
     freeSurfaceCount_ = numerics::detectFreeSurface(schemes_.freeSurface, kernel_, search_->neighbours(),
                                                     particles_.position(), nStar_, walls_->surfaceCandidates(),
-                                                    walls_->cover(), freeSurface_);
+                                                    walls_->cover(), walls_->fluid(), freeSurface_);
     if (parallel_) {
         // A copy near the halo's outer edge misses neighbours: its owner's flag holds.
         parallel_->update(freeSurface_);
