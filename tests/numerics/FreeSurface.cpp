@@ -205,11 +205,17 @@ TEST_CASE("the neighbour count keeps a well-surrounded particle with a low n off
     for (int a = 0; a < side; ++a) {
         CHECK(flags[a]);  // the bottom row
     }
-    // Only fluid particles are kept by the count: as a wall particle the dipped one is on the
-    // surface again.
+    // A wall particle is kept only with a full neighbourhood: with one of the 28 neighbours
+    // not counted, the dipped particle stays interior as fluid (27 of 28) but not as a wall.
     std::vector<std::uint8_t> fluid = all;
     fluid[inside] = 0;
-    CHECK(detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, flags) == std::size_t(4 * side - 4 + 1));
+    detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, flags);
+    CHECK_FALSE(flags[inside]);
+    std::vector<std::uint8_t> counted = all;
+    counted[inside + 1] = 0;
+    detectFreeSurface(settings, kernel, list, x, n, all, counted, all, flags);
+    CHECK_FALSE(flags[inside]);
+    detectFreeSurface(settings, kernel, list, x, n, all, counted, fluid, flags);
     CHECK(flags[inside]);
     // The count reaches no further than the neighbour list.
     settings.neighbourRadius = 4.5;

@@ -151,11 +151,12 @@ bool sphereUncovered(std::size_t i, const NeighbourList& list, std::span<const V
 
 namespace {
 
-// Clears the flags of the particles in `keepable` with at least settings.neighbours N0
-// neighbours in `counted` within the count radius.
+// Clears the flags of the particles with at least settings.neighbours N0 neighbours in
+// `counted` within the count radius if they are `fluid`, with all N0 otherwise: most of a
+// wall particle's neighbours are its own wall, so only a full count tells that its wet
+// side is full.
 std::size_t keepWellSurrounded(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
-                               const NeighbourList& list, Mask keepable, Mask counted,
-                               std::span<std::uint8_t> flags)
+                               const NeighbourList& list, Mask fluid, Mask counted, std::span<std::uint8_t> flags)
 {
     const scalar radiusInL0 =
         settings.neighbourRadius > 0 ? settings.neighbourRadius : kernel.reNumberDensity / kernel.l0;
@@ -164,17 +165,18 @@ std::size_t keepWellSurrounded(const FreeSurfaceSettings& settings, const Kernel
         throw Error("freeSurfaceCoeffs: neighbourRadius must not exceed the largest support radius (the neighbour "
                     "list's reach, " + std::to_string(kernel.maxRadius() / kernel.l0) + " l0)");
     }
-    const scalar enough = settings.neighbours * latticeNeighbourCount(kernel.dimension, radiusInL0);
+    const int full = latticeNeighbourCount(kernel.dimension, radiusInL0);
+    const scalar enough = settings.neighbours * full;
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
     std::size_t surface = 0;
 #pragma omp parallel for reduction(+ : surface) schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        if (flags[i] && keepable[i]) {
+        if (flags[i]) {
             int neighbours = 0;
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 neighbours += list.distances[k] < radius && counted[list.indices[k]];
             }
-            flags[i] = neighbours < enough;
+            flags[i] = neighbours < (fluid[i] ? enough : full);
         }
         surface += flags[i];
     }

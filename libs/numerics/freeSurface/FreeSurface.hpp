@@ -16,11 +16,12 @@
 //     default method: MpsSchemes.hpp) adds a neighbour count to either test, as PolyMPS
 //     does: a fluid particle with at least `neighbours` N0 neighbours within
 //     `neighbourRadius` (N0: a full lattice's count there; neighbours: the particles that
-//     cover circles, those of the number density) is interior whatever the test says. Where
-//     water is drawn apart, n* dips below beta n0 for a step at particles well inside it;
-//     the count keeps them from becoming p = 0 holes. Wall particles keep the plain test:
-//     half a wall particle's neighbourhood is its own wall, so the count would keep it
-//     interior while the water draws away from it (a rising body's bottom).
+//     cover circles, those of the number density) is interior whatever the test says, a
+//     wall particle only with all N0. Where water is drawn apart or churns against a wall,
+//     n* dips below beta n0 for a step at particles well inside it; the count keeps them
+//     from becoming p = 0 holes. Most of a wall particle's neighbours are its own wall (8
+//     of 12 in 2D on a flat wall), so only a full count tells that its wet side is full;
+//     with 0.9 N0 on wall particles too a floating box's heave came out overdamped.
 //
 // Usage (system/mpsSchemes)
 //     freeSurface        numberDensity;    // numberDensity (default) | coveredCircle
@@ -62,7 +63,8 @@ std::vector<Vector> coveredSpherePoints(int points);
 // Sets flags[i] = 1 for each candidate particle found on the free surface, 0 otherwise.
 // `n` is the number density (numberDensity test); `coverMask` the particles that may cover
 // a circle (coveredCircle test) and that the neighbour count counts; `fluid` the particles
-// the count may keep interior. Returns the number of free-surface particles.
+// the count keeps interior at `neighbours` N0 (the others at N0). Returns the number of
+// free-surface particles.
 std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
                               const NeighbourList& list, std::span<const Vector> positions,
                               std::span<const scalar> n, Mask candidates, Mask coverMask, Mask fluid,

@@ -39,9 +39,11 @@
 //     number-density radius, 2.1 l0): 11 of 12 in 2D, 29 of 32 in 3D, clear of a wall
 //     corner's 27. Without it a pair drawn apart inside still water (n* below beta n0 for a
 //     step) becomes a p = 0 hole that sucks its neighbours in: the 2D tank at l0 = 0.005 m
-//     broke up at its bed after 1.25 s. Wall particles keep the plain test: with the count
-//     on them too a floating box's heave came out overdamped (docs/history.md, "Issue 16,
-//     eighth measurements"). `neighbours 0` is the plain test (the paper's).
+//     broke up at its bed after 1.25 s. A wall particle needs a full neighbourhood (most of
+//     its neighbours are its own wall); the count keeps the wetted impact wall's particles
+//     from flickering to p = 0 (the dam break's P1 noise 0.66 to 0.47-0.50), where 0.9 on
+//     them too overdamped a floating box's heave (docs/history.md, "Issue 16, eighth and
+//     ninth measurements"). `neighbours 0` is the plain test (the paper's).
 //
 //     wallBoundary: `neumann` (the paper's) gives the single wall layer the
 //     pressure p_w = p_f + rho (f - a_wall).(r_w - r_f) of its nearest fluid particle f;
