@@ -74,6 +74,8 @@ VARIANTS = {
     "default": ("the default method, as the tutorial runs it", {}),
     "coveredCircleSurface": ("freeSurface coveredCircle instead of numberDensity",
                              _schemes("freeSurface", "coveredCircle")),
+    "noNeighbourCount": ("freeSurfaceCoeffs { neighbours 0; }: the plain number-density test, no neighbour count",
+                         {"system/mpsSchemes": appended("freeSurfaceCoeffs { neighbours 0; }\n")}),
     "neumannLayersWalls": ("wallBoundary neumannLayers instead of dummyParticles (so BiCGSTAB)",
                            _schemes("wallBoundary", "neumannLayers")),
     "noECS": ("densityErrorCompensation no", _schemes("densityErrorCompensation", "no")),
