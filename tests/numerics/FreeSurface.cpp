@@ -223,6 +223,58 @@ TEST_CASE("the neighbour count keeps a well-surrounded particle with a low n off
                       Catch::Contains("neighbourRadius must not exceed the largest support radius"));
 }
 
+TEST_CASE("with the neighbour count either test flags its own particles less those the count keeps",
+          "[freeSurface]")
+{
+    // A square lattice with a tenth of its particles removed and the rest moved by up to
+    // 0.3 l0; every other particle a wall particle. The count runs first and the test only
+    // on the particles it does not keep, so the flags must be the test's alone, cleared
+    // where a brute-force count finds enough neighbours (11 of 12 within 2.1 l0 for fluid,
+    // all 12 for walls).
+    const scalar l0 = 0.01;
+    const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
+    std::uint32_t state = 4242u;
+    auto random = [&] { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0 - 0.5; };
+    std::vector<Vector> x;
+    for (const Vector& p : test::squareLattice(16, 16, l0)) {
+        if (random() <= 0.4) {
+            x.push_back(p + 0.3 * l0 * Vector(random(), random(), 0));
+        }
+    }
+    const NeighbourList list = test::bruteForceNeighbours(x, kernel.maxRadius());
+    const auto all = test::allOf(x.size());
+    std::vector<std::uint8_t> fluid(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        fluid[i] = i % 2;
+    }
+    std::vector<scalar> n(x.size());
+    numberDensity(list, kernel.reNumberDensity, all, n);
+    for (const auto scheme : {FreeSurfaceScheme::numberDensity, FreeSurfaceScheme::coveredCircle}) {
+        FreeSurfaceSettings settings;
+        settings.scheme = scheme;
+        std::vector<std::uint8_t> plain(x.size());
+        detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, plain);
+        settings.neighbours = 0.9;
+        std::vector<std::uint8_t> flags(x.size());
+        const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, flags);
+        std::size_t expectedCount = 0;
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            int neighbours = 0;
+            for (std::size_t j = 0; j < x.size(); ++j) {
+                neighbours += j != i && (x[j] - x[i]).norm() < 2.1 * l0;
+            }
+            const bool expected = plain[i] && neighbours < (fluid[i] ? 0.9 * 12 : 12);
+            kept += plain[i] && !expected;
+            expectedCount += expected;
+            CHECK(bool(flags[i]) == expected);
+        }
+        CHECK(count == expectedCount);
+        CHECK(kept > 0);  // the count decided some particles
+        CHECK(expectedCount > 0);
+    }
+}
+
 TEST_CASE("in 3D both tests flag exactly the outer layer of a cube", "[freeSurface][3D]")
 {
     checkOuterLayerFlagged(3, 8);

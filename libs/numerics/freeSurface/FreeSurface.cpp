@@ -151,12 +151,12 @@ bool sphereUncovered(std::size_t i, const NeighbourList& list, std::span<const V
 
 namespace {
 
-// Clears the flags of the particles with at least settings.neighbours N0 neighbours in
-// `counted` within the count radius if they are `fluid`, with all N0 otherwise: most of a
-// wall particle's neighbours are its own wall, so only a full count tells that its wet
-// side is full.
-std::size_t keepWellSurrounded(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
-                               const NeighbourList& list, Mask fluid, Mask counted, std::span<std::uint8_t> flags)
+// Sets undecided[i] = 1 for each candidate particle the neighbour count does not keep
+// interior: fewer than settings.neighbours N0 neighbours in `counted` within the count
+// radius if it is `fluid`, fewer than all N0 otherwise (most of a wall particle's
+// neighbours are its own wall, so only a full count tells that its wet side is full).
+void markUndecided(const FreeSurfaceSettings& settings, const KernelConstants& kernel, const NeighbourList& list,
+                   Mask candidates, Mask fluid, Mask counted, std::span<std::uint8_t> undecided)
 {
     const scalar radiusInL0 =
         settings.neighbourRadius > 0 ? settings.neighbourRadius : kernel.reNumberDensity / kernel.l0;
@@ -168,19 +168,17 @@ std::size_t keepWellSurrounded(const FreeSurfaceSettings& settings, const Kernel
     const int full = latticeNeighbourCount(kernel.dimension, radiusInL0);
     const scalar enough = settings.neighbours * full;
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
-    std::size_t surface = 0;
-#pragma omp parallel for reduction(+ : surface) schedule(static) if (count > parallelThreshold)
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        if (flags[i]) {
+        undecided[i] = 0;
+        if (candidates[i]) {
             int neighbours = 0;
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 neighbours += list.distances[k] < radius && counted[list.indices[k]];
             }
-            flags[i] = neighbours < (fluid[i] ? enough : full);
+            undecided[i] = neighbours < (fluid[i] ? enough : full);
         }
-        surface += flags[i];
     }
-    return surface;
 }
 
 // The scheme's own test on every candidate.
@@ -251,8 +249,14 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
                               std::span<const scalar> n, Mask candidates, Mask coverMask, Mask fluid,
                               std::span<std::uint8_t> flags)
 {
-    const std::size_t surface = detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
-    return settings.neighbours > 0 ? keepWellSurrounded(settings, kernel, list, fluid, coverMask, flags) : surface;
+    if (settings.neighbours <= 0) {
+        return detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
+    }
+    // A particle the count keeps is interior whatever the test says, so the test (the
+    // covered circle's is the costly one) runs on the others only.
+    std::vector<std::uint8_t> undecided(list.particleCount());
+    markUndecided(settings, kernel, list, candidates, fluid, coverMask, undecided);
+    return detectByScheme(settings, kernel, list, positions, n, undecided, coverMask, flags);
 }
 
 } // namespace mps::numerics
