@@ -155,8 +155,10 @@ namespace {
 // interior: fewer than settings.neighbours N0 neighbours in `counted` within the count
 // radius if it is `fluid`, fewer than all N0 otherwise (most of a wall particle's
 // neighbours are its own wall, so only a full count tells that its wet side is full).
-void markUndecided(const FreeSurfaceSettings& settings, const KernelConstants& kernel, const NeighbourList& list,
-                   Mask candidates, Mask fluid, Mask counted, std::span<std::uint8_t> undecided)
+// Returns their number. `undecided` may be `candidates` itself.
+std::size_t markUndecided(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
+                          const NeighbourList& list, Mask candidates, Mask fluid, Mask counted,
+                          std::span<std::uint8_t> undecided)
 {
     const scalar radiusInL0 =
         settings.neighbourRadius > 0 ? settings.neighbourRadius : kernel.reNumberDensity / kernel.l0;
@@ -168,17 +170,21 @@ void markUndecided(const FreeSurfaceSettings& settings, const KernelConstants& k
     const int full = latticeNeighbourCount(kernel.dimension, radiusInL0);
     const scalar enough = settings.neighbours * full;
     const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
-#pragma omp parallel for schedule(static) if (count > parallelThreshold)
+    std::size_t remaining = 0;
+#pragma omp parallel for reduction(+ : remaining) schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        undecided[i] = 0;
+        bool open = false;
         if (candidates[i]) {
             int neighbours = 0;
             for (std::size_t k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
                 neighbours += list.distances[k] < radius && counted[list.indices[k]];
             }
-            undecided[i] = neighbours < (fluid[i] ? enough : full);
+            open = neighbours < (fluid[i] ? enough : full);
         }
+        undecided[i] = open;
+        remaining += open;
     }
+    return remaining;
 }
 
 // The scheme's own test on every candidate.
@@ -252,8 +258,14 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
     if (settings.neighbours <= 0) {
         return detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
     }
-    // A particle the count keeps is interior whatever the test says, so the test (the
-    // covered circle's is the costly one) runs on the others only.
+    // A particle the count keeps is interior whatever the test says, so the order is one of
+    // cost: the number-density test is cheaper than the count, so the count runs on the
+    // particles it flags; the covered circle costs more, so it runs on those the count
+    // does not keep.
+    if (settings.scheme == FreeSurfaceScheme::numberDensity) {
+        detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
+        return markUndecided(settings, kernel, list, flags, fluid, coverMask, flags);
+    }
     std::vector<std::uint8_t> undecided(list.particleCount());
     markUndecided(settings, kernel, list, candidates, fluid, coverMask, undecided);
     return detectByScheme(settings, kernel, list, positions, n, undecided, coverMask, flags);

@@ -21,10 +21,11 @@
 //     n* dips below beta n0 for a step at particles well inside it; the count keeps them
 //     from becoming p = 0 holes. Most of a wall particle's neighbours are its own wall (8
 //     of 12 in 2D on a flat wall), so only a full count tells that its wet side is full;
-//     with 0.9 N0 on wall particles too a floating box's heave came out overdamped. The count
-//     runs first and the test only on the particles it does not keep: the same flags, and
-//     the covered circle then costs a twenty-fifth (on the dam break, 0.04 us per
-//     particle-step instead of 0.97).
+//     with 0.9 N0 on wall particles too a floating box's heave came out overdamped. The
+//     cheaper of the two decides first: the count runs on the particles the number-density
+//     test flags, and the covered circle only on those the count does not keep (the same
+//     flags; on the dam break the covered circle then costs 0.04 us per particle-step
+//     instead of 0.97).
 //
 // Usage (system/mpsSchemes)
 //     freeSurface        numberDensity;    // numberDensity (default) | coveredCircle
