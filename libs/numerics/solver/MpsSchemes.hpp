@@ -117,7 +117,7 @@ struct MpsSchemes {
     SupportRadii radii;
     GradientScheme gradient = GradientScheme::hydrostaticMinimumPressure;
     bool gradientCorrection = true;  // Khayyer & Gotoh corrective matrix
-    FreeSurfaceSettings freeSurface{.neighbours = 0.9};
+    FreeSurfaceSettings freeSurface{.scheme = FreeSurfaceScheme::coveredCircle, .neighbours = 0.9};
     WallTreatment::Constructor::Function wallBoundary = nullptr;  // read() sets it (default dummyParticles)
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;
