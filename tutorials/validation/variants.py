@@ -72,9 +72,9 @@ def _schemes(key, value):
 # name -> (what it changes, the changes)
 VARIANTS = {
     "default": ("the default method, as the tutorial runs it", {}),
-    "coveredCircleSurface": ("freeSurface coveredCircle instead of numberDensity",
-                             _schemes("freeSurface", "coveredCircle")),
-    "noNeighbourCount": ("freeSurfaceCoeffs { neighbours 0; }: the plain number-density test, no neighbour count",
+    "numberDensitySurface": ("freeSurface numberDensity instead of coveredCircle",
+                             _schemes("freeSurface", "numberDensity")),
+    "noNeighbourCount": ("freeSurfaceCoeffs { neighbours 0; }: the plain covered-circle test, no neighbour count",
                          {"system/mpsSchemes": appended("freeSurfaceCoeffs { neighbours 0; }\n")}),
     "neumannLayersWalls": ("wallBoundary neumannLayers instead of dummyParticles (so BiCGSTAB)",
                            _schemes("wallBoundary", "neumannLayers")),

@@ -123,6 +123,9 @@ void assemblePressureSystem(const KernelConstants& kernel, WallTreatment& walls,
             if (!in.compensation.empty()) {
                 source += in.compensation[i];
             }
+            if (!in.compressibilityReference.empty()) {
+                source -= compressibilityTerm * in.compressibilityReference[i];
+            }
             if (!in.velocityDivergence.empty()) {
                 source += in.rho / in.deltaT * in.velocityDivergence[i];
             }

@@ -2,7 +2,8 @@
 // Description
 //     Assembly of the pressure Poisson equation at the predicted positions (stage
 //     "assembly"):
-//         <lap p>_i - (rho alpha / dt^2) p_i = gamma rho (n0 - n*_i) / (n0 dt^2) + ECS_i
+//         <lap p>_i - (rho alpha / dt^2) (p_i - pRef_i) = gamma rho (n0 - n*_i) / (n0 dt^2) + ECS_i
+//     pRef_i is 0, or the pressure's moving mean (solver/MpsSchemes.hpp, compressibilityMeanTime).
 //     for every particle that solves it (walls/WallTreatment.hpp: fluid, and with the
 //     standard treatment wall particles) and is not on the free surface (p = 0 there).
 //     The Neumann wall pressures (walls/NeumannWalls.hpp) are not unknowns of the linear
@@ -35,9 +36,10 @@ struct PressureEquationInput {
     scalar rho = 1000;
     scalar deltaT = 0;
     scalar sourceRelaxation = 1;  // gamma on rho (n0 - n*)/(n0 dt^2)
-    scalar compressibility = 0;   // alpha: -(rho alpha/dt^2) p_i on the Laplacian rows
+    scalar compressibility = 0;   // alpha: -(rho alpha/dt^2) (p_i - pRef_i) on the Laplacian rows
     Vector bodyForce = Vector::Zero();      // f, for the Neumann walls
     std::span<const Vector> wallAccelerations;  // per particle, a_wall of moving walls; empty when all rest
+    std::span<const scalar> compressibilityReference;  // pRef per particle; empty: 0
 };
 
 struct PressureSystem {

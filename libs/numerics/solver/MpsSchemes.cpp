@@ -74,7 +74,7 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
     s.densityErrorCompensation = dict.getOrDefault<bool>("densityErrorCompensation", true);
     s.clampNegativePressure = dict.getOrDefault<bool>("clampNegativePressure", true);
     if (const Dictionary* equation = dict.findDict("pressureEquation")) {
-        equation->checkKeywords({"relaxation", "compressibility", "divergenceSource"});
+        equation->checkKeywords({"relaxation", "compressibility", "compressibilityMeanTime", "divergenceSource"});
         s.divergenceSource = equation->getOrDefault<bool>("divergenceSource", s.divergenceSource);
         s.sourceRelaxation = equation->getOrDefault<scalar>("relaxation", s.sourceRelaxation);
         s.compressibility = equation->getOrDefault<scalar>("compressibility", s.compressibility);
@@ -89,6 +89,16 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
         }
         if (s.compressibility < 0) {
             throw equation->error("compressibility", "compressibility must not be negative");
+        }
+        s.compressibilityMeanTime =
+            equation->getOrDefault<scalar>("compressibilityMeanTime", s.compressibilityMeanTime);
+        if (s.compressibilityMeanTime < 0) {
+            throw equation->error("compressibilityMeanTime",
+                                  "compressibilityMeanTime must not be negative (0: the term acts on p itself)");
+        }
+        if (equation->found("compressibilityMeanTime") && s.compressibilityMeanTime > 0 && s.compressibility == 0) {
+            throw equation->error("compressibilityMeanTime",
+                                  "compressibilityMeanTime needs a positive compressibility to act on");
         }
     }
 

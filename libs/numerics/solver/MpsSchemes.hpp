@@ -25,20 +25,22 @@
 //     still water is then carried by rho g instead of about half of it. On by default (the
 //     paper's operator is without it); it costs a 2x2 (3x3) inverse per particle.
 //
-//     freeSurface: `numberDensity` (default) flags n*_i < beta n0; `coveredCircle` (the
-//     paper's simplified Koh, Gao & Luo 2012 test) puts a circle of radius circleRadius
-//     around the particle, discretised by `points` points, and flags the particle when a
-//     point lies farther than coverRadius from every neighbour. circleRadius = 1 l0 and
+//     freeSurface: `coveredCircle` (default; the paper's simplified Koh, Gao & Luo 2012
+//     test) puts a circle of radius circleRadius around the particle, discretised by
+//     `points` points, and flags the particle when a point lies farther than coverRadius
+//     from every neighbour. circleRadius = 1 l0 and
 //     coverRadius = 0.75 l0: on a perfect lattice the worst interior point is 0.518 l0 from
 //     a neighbour (margin for disorder), and the point above a top-row particle is at
 //     least 1 l0 from any particle of its own row (clearly uncovered). In 3D the circle is
 //     a sphere (numerics/freeSurface/FreeSurface.hpp) and coverRadius 0.9 l0 by default:
 //     on a cubic lattice the sphere's worst point is 0.765 l0 from every neighbour.
+//     `numberDensity` flags n*_i < beta n0: cheaper, but a particle whose neighbours
+//     churn flickers to p = 0 more often (the dam break's P1 noise 0.47 against 0.25).
 //     `neighbours` (default 0.9) keeps interior every fluid particle with at least that
 //     fraction of a full lattice's neighbours within `neighbourRadius` (default the
 //     number-density radius, 2.1 l0): 11 of 12 in 2D, 29 of 32 in 3D, clear of a wall
-//     corner's 27. Without it a pair drawn apart inside still water (n* below beta n0 for a
-//     step) becomes a p = 0 hole that sucks its neighbours in: the 2D tank at l0 = 0.005 m
+//     corner's 27; the test runs only on the particles the count leaves. Without it a pair
+//     drawn apart inside still water becomes a p = 0 hole that sucks its neighbours in: the 2D tank at l0 = 0.005 m
 //     broke up at its bed after 1.25 s. A wall particle needs a full neighbourhood (most of
 //     its neighbours are its own wall); the count keeps the wetted impact wall's particles
 //     from flickering to p = 0 (the dam break's P1 noise 0.66 to 0.47-0.50), where 0.9 on
@@ -65,11 +67,24 @@
 //
 //     pressureEquation: `relaxation` gamma multiplies the source, gamma rho (n0 - n*)/(n0 dt^2),
 //     and `compressibility` alpha (1/Pa) adds the artificial compressibility term
-//     -(rho alpha / dt^2) p_i to each fluid row, as in Koshizuka's reference MPS code
-//     (gamma 0.2, alpha 0.45e-9, the compressibility of water). The 1/dt^2 source turns
+//     -(rho alpha / dt^2) (p_i - pMean_i) to each row (Koshizuka's reference MPS code has
+//     it on p_i, with alpha 0.45e-9, the compressibility of water). The 1/dt^2 source turns
 //     any number-density error into a pressure pulse; relaxing it lets the compression
 //     build up over several steps, and the compressibility term makes the matrix
 //     diagonally dominant. gamma = 1, alpha = 0 is the bare equation of the paper.
+//     Default alpha 1e-6, a sound speed 1/sqrt(rho alpha) = 32 m/s, about ten times the
+//     speeds of the tutorials' flows (PolyMPS's value): the term screens the pressure's
+//     response to a particle's source beyond c dt, about 2 l0, where the incompressible
+//     equation spreads it over the whole water, and the step-to-step noise of the dam
+//     break's wall pressure falls from 0.25 to 0.07 rho g H. On p_i itself such an alpha
+//     holds still water compressed by alpha p / gamma (6 % at the bed of a 0.3 m tank, the
+//     bed reading 4 % low); `compressibilityMeanTime` tau (s, default 0.1) makes the term
+//     act on p_i minus its exponential moving mean over tau (the particle field pMean,
+//     written with the fields for restarts), so that steady water is not compressed: the
+//     term acts on what changes faster than tau. The first step solves without it and its
+//     pressure starts the mean. A tau shorter than a few acoustic periods of the water (4 H
+//     / c) makes still water ring (0.01 s: the 0.3 m tank's bed swings by 90 %); 0 gives
+//     the term on p_i. Deeper or faster flows need a smaller alpha: 1/(rho (10 U)^2).
 //     `divergenceSource yes` adds the projection's velocity-divergence source (rho/dt) div u*
 //     (Tanaka & Masunaga's mixed source, used with a small relaxation such as 0.01) and
 //     writes the Neumann wall condition in the same projection form,
@@ -87,13 +102,14 @@
 //     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 2.1; } // in l0
 //     gradient                  hydrostaticMinimumPressure;   // standard | minimumPressure | hydrostaticMinimumPressure
 //     gradientCorrection        yes;
-//     freeSurface               numberDensity;     // numberDensity | coveredCircle
+//     freeSurface               coveredCircle;     // coveredCircle | numberDensity
 //     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;
 //                                 neighbours 0.9; neighbourRadius 2.1; }
 //     wallBoundary              dummyParticles;    // neumann | neumannLayers | dummyParticles
 //     densityErrorCompensation  yes;
 //     clampNegativePressure     yes;
-//     pressureEquation          { relaxation 0.05; compressibility 0.45e-9; divergenceSource yes; }
+//     pressureEquation          { relaxation 0.05; compressibility 1e-6; compressibilityMeanTime 0.1;
+//                                 divergenceSource yes; }
 //     neighbourSearch           smallCellVerlet;
 //     neighbourSearchCoeffs     { skin 0.5; }      // in l0
 //     domain                    { min (-0.1 -0.1 0); max (1.7 1.0 0); open (yMax); }   // optional
@@ -122,7 +138,11 @@ struct MpsSchemes {
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;
     scalar sourceRelaxation = 0.05;
-    scalar compressibility = 0.45e-9;  // 1/Pa
+    scalar compressibility = 1e-6;  // 1/Pa
+    scalar compressibilityMeanTime = 0.1;  // s; 0: the compressibility term acts on p itself
+
+    // The compressibility term acts on p minus its moving mean (pMean).
+    bool compressibilityAgainstMean() const { return compressibility > 0 && compressibilityMeanTime > 0; }
     bool divergenceSource = true;
     NeighbourSearch::Constructor::Function neighbourSearch = nullptr;  // read() sets it (default smallCellVerlet)
     scalar skin = 0.5;  // in l0

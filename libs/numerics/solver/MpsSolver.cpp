@@ -28,6 +28,7 @@ constexpr auto fluid = static_cast<label>(ParticleType::fluid);
 constexpr auto wall = static_cast<label>(ParticleType::wall);
 constexpr auto dummy = static_cast<label>(ParticleType::dummy);
 const std::string previousDensityField = "nPrevious";
+const std::string meanPressureField = "pMean";
 const std::string freeSurfaceField = "freeSurface";
 
 std::string seconds(scalar s)
@@ -231,6 +232,12 @@ void MpsSolver::readStartState()
     } else if (particles_.has(previousDensityField)) {
         particles_.erase(previousDensityField);
     }
+    if (schemes_.compressibilityAgainstMean()) {
+        haveMeanPressure_ = particles_.has(meanPressureField);
+        particles_.add<scalar>(meanPressureField, 0);
+    } else if (particles_.has(meanPressureField)) {
+        particles_.erase(meanPressureField);
+    }
 }
 
 void MpsSolver::logSetup()
@@ -273,8 +280,11 @@ void MpsSolver::logSetup()
       << ", clampNegativePressure " << (schemes_.clampNegativePressure ? "yes" : "no")
       << ", source " << (schemes_.divergenceSource ? "divergence + density" : "density")
       << " (relaxation " << schemes_.sourceRelaxation << "), compressibility "
-      << schemes_.compressibility
-      << ", neighbourSearch " << NeighbourSearch::strategies().nameOf(schemes_.neighbourSearch) << "\n";
+      << schemes_.compressibility;
+    if (schemes_.compressibilityAgainstMean()) {
+        s << " (on p minus its mean over " << schemes_.compressibilityMeanTime << " s)";
+    }
+    s << ", neighbourSearch " << NeighbourSearch::strategies().nameOf(schemes_.neighbourSearch) << "\n";
     s << "Threads: " << threads_ << "\n";
     const ControlDict& control = runTime_.control();
     if (control.adjustTimeStep) {
@@ -515,6 +525,17 @@ void MpsSolver::assemblePressure()
                    walls_->divergenceNeighbours(), walls_->solvers(), velocityDivergence_);
         velocityDivergence = velocityDivergence_;
     }
+    // Against its moving mean the compressibility term needs one: the first step solves
+    // without the term, and its pressure starts the mean (updateMeanPressure()).
+    scalar compressibility = schemes_.compressibility;
+    std::span<const scalar> compressibilityReference;
+    if (schemes_.compressibilityAgainstMean()) {
+        if (haveMeanPressure_) {
+            compressibilityReference = particles_.get<scalar>(meanPressureField);
+        } else {
+            compressibility = 0;
+        }
+    }
     const PressureEquationInput input{list,
                                       particles_.position(),
                                       particles_.type(),
@@ -526,9 +547,10 @@ void MpsSolver::assemblePressure()
                                       rho_,
                                       dt,
                                       schemes_.sourceRelaxation,
-                                      schemes_.compressibility,
+                                      compressibility,
                                       bodyForce_,
-                                      wallAccelerations_};
+                                      wallAccelerations_,
+                                      compressibilityReference};
     assemblePressureSystem(kernel_, *walls_, input, system_);
 }
 
@@ -560,6 +582,9 @@ void MpsSolver::solvePressure()
                 p = std::max(p, scalar(0));
             }
         }
+        if (schemes_.compressibilityAgainstMean()) {
+            updateMeanPressure();
+        }
     }
     if (lastSolve_.converged) {
         failuresInRow_ = 0;
@@ -575,6 +600,22 @@ void MpsSolver::solvePressure()
         throw Error(s.str() + "; giving up (raise maxIter or maxFailures in system/mpsSolution, or lower maxCo)");
     }
     logWarning(s.str());
+}
+
+void MpsSolver::updateMeanPressure()
+{
+    auto& mean = particles_.get<scalar>(meanPressureField);
+    const auto& p = particles_.p();
+    if (!haveMeanPressure_) {
+        std::copy(p.begin(), p.end(), mean.begin());
+        haveMeanPressure_ = true;
+        return;
+    }
+    // An exponential moving average over compressibilityMeanTime, whatever the step.
+    const scalar weight = std::min(scalar(1), runTime_.deltaT() / schemes_.compressibilityMeanTime);
+    for (std::size_t i = 0; i < mean.size(); ++i) {
+        mean[i] += weight * (p[i] - mean[i]);
+    }
 }
 
 void MpsSolver::correct()

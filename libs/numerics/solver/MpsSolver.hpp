@@ -116,6 +116,8 @@ private:
     void detectFreeSurface();
     void assemblePressure();
     void solvePressure();
+    // pressureEquation compressibilityMeanTime: p's moving mean, the compressibility term's reference.
+    void updateMeanPressure();
     void correct();             // u^(n+1), r^(n+1)
     void shift();
     void check();               // finite values, particles removed, runaway
@@ -159,6 +161,7 @@ private:
     label removed_ = 0;   // fluid particles removed so far
     label outflow_ = 0;   // of these, through the domain's open faces
     bool havePrevious_ = false;
+    bool haveMeanPressure_ = false;  // the pMean field holds a mean (else the first solve starts it)
     int failuresInRow_ = 0;
     int failures_ = 0;
 
