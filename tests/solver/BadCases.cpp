@@ -110,6 +110,13 @@ TEST_CASE("the pressure equation needs a source", "[solver][bad]")
     expectFailure("compressibility", [](test::CaseFiles& f) {
         f.text["system/mpsSchemes"] += "pressureEquation { compressibility -1e-9; }\n";
     }, "compressibility must not be negative");
+    expectFailure("meanTime", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "pressureEquation { compressibilityMeanTime -0.1; }\n";
+    }, "keyword 'compressibilityMeanTime' in dictionary 'mpsSchemes.pressureEquation': compressibilityMeanTime "
+       "must not be negative (0: the term acts on p itself)");
+    expectFailure("meanWithoutTerm", [](test::CaseFiles& f) {
+        f.text["system/mpsSchemes"] += "pressureEquation { compressibility 0; compressibilityMeanTime 0.1; }\n";
+    }, "compressibilityMeanTime needs a positive compressibility to act on");
 }
 
 TEST_CASE("maxDeltaT must be positive", "[solver][bad]")

@@ -116,6 +116,36 @@ TEST_CASE("still water stays hydrostatic and at rest for 2 s", "[solver][stillTa
     CHECK(flagged == spec.fluidColumns);
 }
 
+// The default compressibility (alpha 1e-6, a sound speed of 32 m/s) acts on p minus its
+// moving mean. On p itself it holds still water compressed by alpha p / gamma, about 4 % at
+// this bed, and the column, shorter by half that, carries less than rho g H: the contrast
+// shows that the mean is what keeps the bed at rho g (H - l0/2) in the test above.
+TEST_CASE("the compressibility term on p itself compresses still water and against its mean does not",
+          "[solver][stillTank]")
+{
+    test::TankSpec spec;
+    const scalar depth = spec.fluidRows * spec.l0;
+    const scalar expected = rho * g * (depth - 0.5 * spec.l0);
+    scalar bed[2] = {0, 0};
+    for (int onMean = 0; onMean < 2; ++onMean) {
+        const auto root = test::scratchCase(onMean ? "stillTankMean" : "stillTankOnP");
+        test::CaseFiles files(spec);
+        files.text["system/controlDict"] += "endTime 1;\nwriteInterval 0.5;\n";
+        files.text["system/mpsSchemes"] +=
+            std::string("pressureEquation { compressibilityMeanTime ") + (onMean ? "0.1" : "0") + "; }\n";
+        files.write(root, test::makeTank(spec));
+        const auto run = test::runTool("mpsSolve", root);
+        INFO(run.tail());
+        REQUIRE(run.exitCode == 0);
+        bed[onMean] = bedPressure(readTimeFolder(Case(root), "1"), spec);
+        std::filesystem::remove_all(root);
+    }
+    INFO("bed at 1 s: on p " << bed[0] << " Pa, against the mean " << bed[1] << " Pa, rho g (H - l0/2) = "
+                             << expected << " Pa");
+    CHECK(bed[0] < 0.98 * expected);
+    CHECK(std::abs(bed[1] - expected) < 0.005 * expected);
+}
+
 TEST_CASE("still water keeps its particles, its surface and its bottom pressure over 0.1 s",
           "[solver][stillTankShort]")
 {

@@ -3,9 +3,9 @@
 //     Assembly of the pressure Poisson equation at the predicted positions (stage
 //     "assembly"):
 //         <lap p>_i - (rho alpha / dt^2) (p_i - pRef_i) = gamma rho (n0 - n*_i) / (n0 dt^2) + ECS_i
-//     pRef_i is 0, or the pressure's moving mean (solver/MpsSchemes.hpp, compressibilityMeanTime).
 //     for every particle that solves it (walls/WallTreatment.hpp: fluid, and with the
-//     standard treatment wall particles) and is not on the free surface (p = 0 there).
+//     standard treatment wall particles) and is not on the free surface (p = 0 there);
+//     pRef_i is 0, or the pressure's moving mean (solver/MpsSchemes.hpp, compressibilityMeanTime).
 //     The Neumann wall pressures (walls/NeumannWalls.hpp) are not unknowns of the linear
 //     system: each is its fluid partner's plus a known jump, p_w = p_f + c_w, substituted
 //     into the fluid rows that see the wall (the Laplacian coefficient of p_w moves to
