@@ -233,7 +233,8 @@ void MpsSolver::readStartState()
         particles_.erase(previousDensityField);
     }
     if (schemes_.compressibilityAgainstMean()) {
-        haveMeanPressure_ = particles_.has(meanPressureField);
+        haveMeanPressure_ = particles_.has(meanPressureField) && uniform.found("meanPressureStart");
+        meanPressureStart_ = uniform.getOrDefault<scalar>("meanPressureStart", 0);
         particles_.add<scalar>(meanPressureField, 0);
     } else if (particles_.has(meanPressureField)) {
         particles_.erase(meanPressureField);
@@ -526,12 +527,17 @@ void MpsSolver::assemblePressure()
         velocityDivergence = velocityDivergence_;
     }
     // Against its moving mean the compressibility term needs one: the first step solves
-    // without the term, and its pressure starts the mean (updateMeanPressure()).
+    // without the term, and its pressure starts the mean (updateMeanPressure()). The term
+    // then grows to full strength over three mean times: switched on at once, it held the
+    // water to the first step's pressure while the lattice settled, and a 3D still tank's
+    // bed swung by 8 % before it came to rest (docs/history.md).
     scalar compressibility = schemes_.compressibility;
     std::span<const scalar> compressibilityReference;
     if (schemes_.compressibilityAgainstMean()) {
         if (haveMeanPressure_) {
             compressibilityReference = particles_.get<scalar>(meanPressureField);
+            const scalar age = runTime_.value() - meanPressureStart_;
+            compressibility *= std::min(scalar(1), age / (3 * schemes_.compressibilityMeanTime));
         } else {
             compressibility = 0;
         }
@@ -609,6 +615,7 @@ void MpsSolver::updateMeanPressure()
     if (!haveMeanPressure_) {
         std::copy(p.begin(), p.end(), mean.begin());
         haveMeanPressure_ = true;
+        meanPressureStart_ = runTime_.value();
         return;
     }
     // An exponential moving average over compressibilityMeanTime, whatever the step.
@@ -873,6 +880,9 @@ void MpsSolver::write()
         uniform.set<label>("removedParticles", removed_);
         uniform.set<label>("outflowParticles", outflow_);
         uniform.set<scalar>("defaultMaxSpeed", std::isfinite(defaultMaxSpeed_) ? defaultMaxSpeed_ : 0);
+        if (schemes_.compressibilityAgainstMean() && haveMeanPressure_) {
+            uniform.set<scalar>("meanPressureStart", meanPressureStart_);
+        }
         for (const auto& model : models_->models()) {
             model->writeState(uniform.setDict(model->name()));
             if (uniform.subDict(model->name()).empty()) {

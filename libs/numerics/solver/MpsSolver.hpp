@@ -162,6 +162,7 @@ private:
     label outflow_ = 0;   // of these, through the domain's open faces
     bool havePrevious_ = false;
     bool haveMeanPressure_ = false;  // the pMean field holds a mean (else the first solve starts it)
+    scalar meanPressureStart_ = 0;   // when the mean started (kept in uniform/time for restarts)
     int failuresInRow_ = 0;
     int failures_ = 0;
 
