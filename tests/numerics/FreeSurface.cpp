@@ -230,7 +230,8 @@ TEST_CASE("with the neighbour count either test flags its own particles less tho
     // 0.3 l0; every other particle a wall particle. The count runs first and the test only
     // on the particles it does not keep, so the flags must be the test's alone, cleared
     // where a brute-force count finds enough neighbours (11 of 12 within 2.1 l0 for fluid,
-    // all 12 for walls).
+    // all 12 for walls). With the covered circle the wall particles' test is the number
+    // density's (the circle of a wall particle is covered by its own wall).
     const scalar l0 = 0.01;
     const KernelConstants kernel = KernelConstants::make(2, l0, {2.1, 2.1, 4.0});
     std::uint32_t state = 4242u;
@@ -252,8 +253,10 @@ TEST_CASE("with the neighbour count either test flags its own particles less tho
     for (const auto scheme : {FreeSurfaceScheme::numberDensity, FreeSurfaceScheme::coveredCircle}) {
         FreeSurfaceSettings settings;
         settings.scheme = scheme;
-        std::vector<std::uint8_t> plain(x.size());
+        std::vector<std::uint8_t> plain(x.size()), plainDensity(x.size());
         detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, plain);
+        FreeSurfaceSettings density;
+        detectFreeSurface(density, kernel, list, x, n, all, all, fluid, plainDensity);
         settings.neighbours = 0.9;
         std::vector<std::uint8_t> flags(x.size());
         const std::size_t count = detectFreeSurface(settings, kernel, list, x, n, all, all, fluid, flags);
@@ -264,8 +267,9 @@ TEST_CASE("with the neighbour count either test flags its own particles less tho
             for (std::size_t j = 0; j < x.size(); ++j) {
                 neighbours += j != i && (x[j] - x[i]).norm() < 2.1 * l0;
             }
-            const bool expected = plain[i] && neighbours < (fluid[i] ? 0.9 * 12 : 12);
-            kept += plain[i] && !expected;
+            const bool tested = fluid[i] ? plain[i] : plainDensity[i];
+            const bool expected = tested && neighbours < (fluid[i] ? 0.9 * 12 : 12);
+            kept += tested && !expected;
             expectedCount += expected;
             CHECK(bool(flags[i]) == expected);
         }

@@ -120,14 +120,17 @@ TEST_CASE("density error compensation pulls a compressed block back towards n0",
     // settings: their weak density source (relaxation 0.01) lets the block relax over a
     // tenth of a second. (With the paper's relaxation 0.2 even this compression throws the
     // block apart in the first step.) ECS multiplies two small errors, so its share is small:
-    // 0.3% faster here.
+    // 0.3% faster here. Water's compressibility on p, not the default's softer term against
+    // the pressure's mean: that term holds the start's compression pressure for its mean time
+    // (0.1 s) and slows the relaxation this test isolates (final deviation 1.1 % instead of 0.7 %).
     test::TankSpec spec;
     test::TankSpec compressed = spec;
     compressed.l0 = 0.995 * spec.l0;
     test::CaseFiles files(spec);
     files.text["system/controlDict"] += "endTime 0.1;\nwriteInterval 0.1;\n";
     files.text["system/mpsSchemes"] += "wallBoundary neumannLayers;\ngradientCorrection yes;\n"
-                                       "pressureEquation { relaxation 0.01; divergenceSource yes; }\n";
+                                       "pressureEquation { relaxation 0.01; divergenceSource yes; "
+                                       "compressibility 0.45e-9; compressibilityMeanTime 0; }\n";
     const ParticleFields initial = test::makeTank(compressed);
     const Statistics with = runWithStatistics("ecsOn", files, initial);
     files.text["system/mpsSchemes"] += "densityErrorCompensation no;\n";

@@ -76,6 +76,13 @@ VARIANTS = {
                              _schemes("freeSurface", "numberDensity")),
     "noNeighbourCount": ("freeSurfaceCoeffs { neighbours 0; }: the plain covered-circle test, no neighbour count",
                          {"system/mpsSchemes": appended("freeSurfaceCoeffs { neighbours 0; }\n")}),
+    "compressibilityOnP": ("pressureEquation { compressibilityMeanTime 0; }: the compressibility term on p "
+                           "itself, not on p minus its mean",
+                           {"system/mpsSchemes": appended("pressureEquation { compressibilityMeanTime 0; }\n")}),
+    "waterCompressibility": ("pressureEquation { compressibility 0.45e-9; compressibilityMeanTime 0; }: "
+                             "water's compressibility on p (the default until 22 December 2026)",
+                             {"system/mpsSchemes": appended(
+                                 "pressureEquation { compressibility 0.45e-9; compressibilityMeanTime 0; }\n")}),
     "neumannLayersWalls": ("wallBoundary neumannLayers instead of dummyParticles (so BiCGSTAB)",
                            _schemes("wallBoundary", "neumannLayers")),
     "noECS": ("densityErrorCompensation no", _schemes("densityErrorCompensation", "no")),

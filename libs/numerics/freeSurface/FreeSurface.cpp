@@ -262,13 +262,33 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
     // cost: the number-density test is cheaper than the count, so the count runs on the
     // particles it flags; the covered circle costs more, so it runs on those the count
     // does not keep.
+    FreeSurfaceSettings byDensity = settings;
+    byDensity.scheme = FreeSurfaceScheme::numberDensity;
     if (settings.scheme == FreeSurfaceScheme::numberDensity) {
-        detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
+        detectByScheme(byDensity, kernel, list, positions, n, candidates, coverMask, flags);
         return markUndecided(settings, kernel, list, flags, fluid, coverMask, flags);
     }
-    std::vector<std::uint8_t> undecided(list.particleCount());
-    markUndecided(settings, kernel, list, candidates, fluid, coverMask, undecided);
-    return detectByScheme(settings, kernel, list, positions, n, undecided, coverMask, flags);
+    // The covered circle decides the fluid particles the count leaves; the wall particles it
+    // leaves are decided by the number density. A wall particle's circle is covered by its own
+    // wall wherever the wall goes on, above the water line too, so the circle cannot tell
+    // that the water ends beside it; n* can. Flagged interior there, a floating box's
+    // water-line row took the density deficit's negative pressure into the box's rows.
+    const auto count = static_cast<std::ptrdiff_t>(list.particleCount());
+    std::vector<std::uint8_t> undecidedFluid(list.particleCount()), undecidedWalls(list.particleCount());
+    markUndecided(settings, kernel, list, candidates, fluid, coverMask, undecidedFluid);
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        undecidedWalls[i] = undecidedFluid[i] && !fluid[i];
+        undecidedFluid[i] = undecidedFluid[i] && fluid[i];
+    }
+    std::vector<std::uint8_t> wallFlags(list.particleCount());
+    std::size_t surface = detectByScheme(byDensity, kernel, list, positions, n, undecidedWalls, coverMask, wallFlags);
+    surface += detectByScheme(settings, kernel, list, positions, n, undecidedFluid, coverMask, flags);
+#pragma omp parallel for schedule(static) if (count > parallelThreshold)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+        flags[i] = flags[i] || wallFlags[i];
+    }
+    return surface;
 }
 
 } // namespace mps::numerics

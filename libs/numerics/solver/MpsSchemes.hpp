@@ -82,7 +82,7 @@
 //     act on p_i minus its exponential moving mean over tau (the particle field pMean,
 //     written with the fields for restarts), so that steady water is not compressed: the
 //     term acts on what changes faster than tau. The first step solves without it and its
-//     pressure starts the mean. A tau shorter than a few acoustic periods of the water (4 H
+//     pressure starts the mean; the term then grows to full strength over 3 tau. A tau shorter than a few acoustic periods of the water (4 H
 //     / c) makes still water ring (0.01 s: the 0.3 m tank's bed swings by 90 %); 0 gives
 //     the term on p_i. Deeper or faster flows need a smaller alpha: 1/(rho (10 U)^2).
 //     `divergenceSource yes` adds the projection's velocity-divergence source (rho/dt) div u*
