@@ -11,7 +11,7 @@
 //
 // Usage
 //     benchmarkDamBreak [endTime=0.1] [neighbourSearch=smallCellVerlet] [setting ...]
-//     settings: default defaultDiagonal defaultBiCGSTAB defaultCHOLMOD tolerance1e-8 numberDensitySurface
+//     settings: default defaultDiagonal defaultBiCGSTAB defaultCHOLMOD tolerance1e-8 coveredCircleSurface
 //               neumannLayersWalls paper (default all)
 
 #include "TankCase.hpp"
@@ -44,7 +44,7 @@ const Setting settings[] = {
     {"defaultBiCGSTAB", "the default method, BiCGSTAB", "", "", "", "1e-6", "solver BiCGSTAB; preconditioner diagonal;"},
     {"defaultCHOLMOD", "the default method, direct Cholesky (CHOLMOD)", "", "", "", "1e-6", "solver CHOLMOD;"},
     {"tolerance1e-8", "pressure tolerance 1e-8 instead of 1e-6", "", "", "", "1e-8"},
-    {"numberDensitySurface", "freeSurface numberDensity instead of coveredCircle", "freeSurface numberDensity;\n",
+    {"coveredCircleSurface", "freeSurface coveredCircle instead of numberDensity", "freeSurface coveredCircle;\n",
      "", "", "1e-6"},
     {"neumannLayersWalls", "wallBoundary neumannLayers instead of dummyParticles (so BiCGSTAB)",
      "wallBoundary neumannLayers;\n", "", "", "1e-6"},

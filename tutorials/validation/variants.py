@@ -72,9 +72,9 @@ def _schemes(key, value):
 # name -> (what it changes, the changes)
 VARIANTS = {
     "default": ("the default method, as the tutorial runs it", {}),
-    "numberDensitySurface": ("freeSurface numberDensity instead of coveredCircle",
-                             _schemes("freeSurface", "numberDensity")),
-    "noNeighbourCount": ("freeSurfaceCoeffs { neighbours 0; }: the plain covered-circle test, no neighbour count",
+    "coveredCircleSurface": ("freeSurface coveredCircle instead of numberDensity",
+                             _schemes("freeSurface", "coveredCircle")),
+    "noNeighbourCount": ("freeSurfaceCoeffs { neighbours 0; }: the plain number-density test, no neighbour count",
                          {"system/mpsSchemes": appended("freeSurfaceCoeffs { neighbours 0; }\n")}),
     "compressibilityOnP": ("pressureEquation { compressibilityMeanTime 0; }: the compressibility term on p "
                            "itself, not on p minus its mean",

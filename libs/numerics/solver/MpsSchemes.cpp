@@ -45,7 +45,7 @@ MpsSchemes MpsSchemes::read(const Dictionary& dict)
     }
     s.gradient = gradientSchemes().select(dict, "gradient", "hydrostaticMinimumPressure");
     s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", s.gradientCorrection);
-    s.freeSurface.scheme = freeSurfaceSchemes().select(dict, "freeSurface", "coveredCircle");
+    s.freeSurface.scheme = freeSurfaceSchemes().select(dict, "freeSurface", "numberDensity");
     if (const Dictionary* coeffs = dict.findDict("freeSurfaceCoeffs")) {
         coeffs->checkKeywords({"beta", "circleRadius", "coverRadius", "points", "neighbours", "neighbourRadius"});
         s.freeSurface.beta = positive(*coeffs, "beta", s.freeSurface.beta);

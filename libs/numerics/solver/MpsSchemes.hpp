@@ -25,21 +25,26 @@
 //     still water is then carried by rho g instead of about half of it. On by default (the
 //     paper's operator is without it); it costs a 2x2 (3x3) inverse per particle.
 //
-//     freeSurface: `coveredCircle` (default; the paper's simplified Koh, Gao & Luo 2012
-//     test) puts a circle of radius circleRadius around the particle, discretised by
-//     `points` points, and flags the particle when a point lies farther than coverRadius
-//     from every neighbour. circleRadius = 1 l0 and
+//     freeSurface: `numberDensity` (default) flags n*_i < beta n0; `coveredCircle` (the
+//     paper's simplified Koh, Gao & Luo 2012 test) puts a circle of radius circleRadius
+//     around the particle, discretised by `points` points, and flags the particle when a
+//     point lies farther than coverRadius from every neighbour. circleRadius = 1 l0 and
 //     coverRadius = 0.75 l0: on a perfect lattice the worst interior point is 0.518 l0 from
 //     a neighbour (margin for disorder), and the point above a top-row particle is at
 //     least 1 l0 from any particle of its own row (clearly uncovered). In 3D the circle is
 //     a sphere (numerics/freeSurface/FreeSurface.hpp) and coverRadius 0.9 l0 by default:
 //     on a cubic lattice the sphere's worst point is 0.765 l0 from every neighbour.
-//     `numberDensity` flags n*_i < beta n0: cheaper, but a particle whose neighbours
-//     churn flickers to p = 0 more often (the dam break's P1 noise 0.47 against 0.25).
+//     With water's compressibility on p the covered circle halved the dam break's P1 noise
+//     (0.25 against 0.47); with the default's compressibility term the two are alike (0.13
+//     and 0.14), and the covered circle took a particle to 2.1 sqrt(2 g H) in the stability
+//     suite's unshifted dam break (bound 2; the number density 1.4), so the cheaper test is
+//     the default.
 //     `neighbours` (default 0.9) keeps interior every fluid particle with at least that
 //     fraction of a full lattice's neighbours within `neighbourRadius` (default the
 //     number-density radius, 2.1 l0): 11 of 12 in 2D, 29 of 32 in 3D, clear of a wall
-//     corner's 27; the test runs only on the particles the count leaves. Without it a pair
+//     corner's 27; the test runs only on the particles the count leaves, and with the
+//     covered circle the wall particles it leaves are tested by number density (a wall
+//     particle's circle is covered by its own wall above the water line too). Without it a pair
 //     drawn apart inside still water becomes a p = 0 hole that sucks its neighbours in: the 2D tank at l0 = 0.005 m
 //     broke up at its bed after 1.25 s. A wall particle needs a full neighbourhood (most of
 //     its neighbours are its own wall); the count keeps the wetted impact wall's particles
@@ -76,7 +81,7 @@
 //     speeds of the tutorials' flows (PolyMPS's value): the term screens the pressure's
 //     response to a particle's source beyond c dt, about 2 l0, where the incompressible
 //     equation spreads it over the whole water, and the step-to-step noise of the dam
-//     break's wall pressure falls from 0.25 to 0.07 rho g H. On p_i itself such an alpha
+//     break's wall pressure at P1 falls from 0.47 to 0.13 rho g H. On p_i itself such an alpha
 //     holds still water compressed by alpha p / gamma (6 % at the bed of a 0.3 m tank, the
 //     bed reading 4 % low); `compressibilityMeanTime` tau (s, default 0.1) makes the term
 //     act on p_i minus its exponential moving mean over tau (the particle field pMean,
@@ -102,7 +107,7 @@
 //     supportRadii              { numberDensity 2.1; gradient 2.1; laplacian 2.1; } // in l0
 //     gradient                  hydrostaticMinimumPressure;   // standard | minimumPressure | hydrostaticMinimumPressure
 //     gradientCorrection        yes;
-//     freeSurface               coveredCircle;     // coveredCircle | numberDensity
+//     freeSurface               numberDensity;     // numberDensity | coveredCircle
 //     freeSurfaceCoeffs         { beta 0.97; circleRadius 1.0; coverRadius 0.75; points 360;
 //                                 neighbours 0.9; neighbourRadius 2.1; }
 //     wallBoundary              dummyParticles;    // neumann | neumannLayers | dummyParticles
@@ -133,7 +138,7 @@ struct MpsSchemes {
     SupportRadii radii;
     GradientScheme gradient = GradientScheme::hydrostaticMinimumPressure;
     bool gradientCorrection = true;  // Khayyer & Gotoh corrective matrix
-    FreeSurfaceSettings freeSurface{.scheme = FreeSurfaceScheme::coveredCircle, .neighbours = 0.9};
+    FreeSurfaceSettings freeSurface{.neighbours = 0.9};
     WallTreatment::Constructor::Function wallBoundary = nullptr;  // read() sets it (default dummyParticles)
     bool densityErrorCompensation = true;
     bool clampNegativePressure = true;
