@@ -110,9 +110,13 @@ class Parallel(unittest.TestCase):
             differences[tolerance] = self.pressure_difference(*runs)
             one_process[tolerance] = runs[0]
         tolerance_effect = self.pressure_difference(one_process["1e-10"], one_process["1e-11"])
-        # Measured: 10.1 Pa at 1e-10 and 0.35 Pa at 1e-11; the tolerance moves one process by
-        # 2.2 Pa (the sensors read up to 3 rho g H, 9000 Pa).
-        self.assertLess(differences["1e-11"], 0.25 * differences["1e-10"])
+        # Measured with the compressibility term against the pressure's mean: 0.11 Pa at 1e-10
+        # and 0.042 Pa at 1e-11; the tolerance moves one process by 0.14 Pa (the sensors read
+        # up to 3 rho g H, 9000 Pa). At 1e-5 of the sensors' values the differences near the
+        # floor of the two runs' summation orders, so they halve rather than fall tenfold
+        # (with water's compressibility, 10.1 and 0.35 Pa: the free surface's flags amplified
+        # the tolerance). A lost neighbour, row or particle would not shrink at all.
+        self.assertLess(differences["1e-11"], 0.5 * differences["1e-10"])
         self.assertLess(differences["1e-11"], 2 * tolerance_effect)
         # The front (crossing the cut between the subdomains) to 1 um.
         t_one, (front_one, height_one) = readers.sampler_series(runs[0], "front", "surgeFront")
