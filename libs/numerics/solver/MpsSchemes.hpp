@@ -81,7 +81,7 @@
 //     speeds of the tutorials' flows (PolyMPS's value): the term screens the pressure's
 //     response to a particle's source beyond c dt, about 2 l0, where the incompressible
 //     equation spreads it over the whole water, and the step-to-step noise of the dam
-//     break's wall pressure at P1 falls from 0.47 to 0.13 rho g H. On p_i itself such an alpha
+//     break's wall pressure at P1 falls from 0.47 to 0.14 rho g H. On p_i itself such an alpha
 //     holds still water compressed by alpha p / gamma (6 % at the bed of a 0.3 m tank, the
 //     bed reading 4 % low); `compressibilityMeanTime` tau (s, default 0.1) makes the term
 //     act on p_i minus its exponential moving mean over tau (the particle field pMean,
