@@ -44,9 +44,9 @@
 //     number-density radius, 2.1 l0): 11 of 12 in 2D, 29 of 32 in 3D, clear of a wall
 //     corner's 27; the test runs only on the particles the count leaves, and with the
 //     covered circle the wall particles it leaves are tested by number density (a wall
-//     particle's circle is covered by its own wall above the water line too). Without it a pair
-//     drawn apart inside still water becomes a p = 0 hole that sucks its neighbours in: the 2D tank at l0 = 0.005 m
-//     broke up at its bed after 1.25 s. A wall particle needs a full neighbourhood (most of
+//     particle's circle is covered by its own wall above the water line too). Without it
+//     a pair drawn apart inside still water becomes a p = 0 hole that sucks its neighbours
+//     in: the 2D tank at l0 = 0.005 m broke up at its bed after 1.25 s. A wall particle needs a full neighbourhood (most of
 //     its neighbours are its own wall); the count keeps the wetted impact wall's particles
 //     from flickering to p = 0 (the dam break's P1 noise 0.66 to 0.47-0.50), where 0.9 on
 //     them too overdamped a floating box's heave (docs/history.md, "Issue 16, eighth and
@@ -81,15 +81,16 @@
 //     speeds of the tutorials' flows (PolyMPS's value): the term screens the pressure's
 //     response to a particle's source beyond c dt, about 2 l0, where the incompressible
 //     equation spreads it over the whole water, and the step-to-step noise of the dam
-//     break's wall pressure at P1 falls from 0.47 to 0.14 rho g H. On p_i itself such an alpha
-//     holds still water compressed by alpha p / gamma (6 % at the bed of a 0.3 m tank, the
-//     bed reading 4 % low); `compressibilityMeanTime` tau (s, default 0.1) makes the term
-//     act on p_i minus its exponential moving mean over tau (the particle field pMean,
-//     written with the fields for restarts), so that steady water is not compressed: the
-//     term acts on what changes faster than tau. The first step solves without it and its
-//     pressure starts the mean; the term then grows to full strength over 3 tau. A tau shorter than a few acoustic periods of the water (4 H
-//     / c) makes still water ring (0.01 s: the 0.3 m tank's bed swings by 90 %); 0 gives
-//     the term on p_i. Deeper or faster flows need a smaller alpha: 1/(rho (10 U)^2).
+//     break's wall pressure at P1 falls from 0.47 to 0.14 rho g H. On p_i itself such an
+//     alpha holds still water compressed by alpha p / gamma (6 % at the bed of a 0.3 m
+//     tank, the bed reading 4 % low); `compressibilityMeanTime` tau (s, default 0.1) makes
+//     the term act on p_i minus its exponential moving mean over tau (the particle field
+//     pMean, written with the fields for restarts), so that steady water is not
+//     compressed: the term acts on what changes faster than tau. The first step solves
+//     without it and its pressure starts the mean; the term then grows to full strength
+//     over 3 tau. A tau shorter than a few acoustic periods of the water (4 H / c) makes
+//     still water ring (0.01 s: the 0.3 m tank's bed swings by 90 %); 0 gives the term on
+//     p_i. Deeper or faster flows need a smaller alpha: 1/(rho (10 U)^2).
 //     `divergenceSource yes` adds the projection's velocity-divergence source (rho/dt) div u*
 //     (Tanaka & Masunaga's mixed source, used with a small relaxation such as 0.01) and
 //     writes the Neumann wall condition in the same projection form,
@@ -145,13 +146,13 @@ struct MpsSchemes {
     scalar sourceRelaxation = 0.05;
     scalar compressibility = 1e-6;  // 1/Pa
     scalar compressibilityMeanTime = 0.1;  // s; 0: the compressibility term acts on p itself
-
-    // The compressibility term acts on p minus its moving mean (pMean).
-    bool compressibilityAgainstMean() const { return compressibility > 0 && compressibilityMeanTime > 0; }
     bool divergenceSource = true;
     NeighbourSearch::Constructor::Function neighbourSearch = nullptr;  // read() sets it (default smallCellVerlet)
     scalar skin = 0.5;  // in l0
     std::optional<Domain> domain;  // the lattice's default when absent (Domain.hpp)
+
+    // The compressibility term acts on p minus its moving mean (pMean).
+    bool compressibilityAgainstMean() const { return compressibility > 0 && compressibilityMeanTime > 0; }
 
     // An empty dictionary gives the defaults.
     static MpsSchemes read(const Dictionary& dict);
