@@ -187,7 +187,8 @@ std::size_t markUndecided(const FreeSurfaceSettings& settings, const KernelConst
     return remaining;
 }
 
-// The scheme's own test on every candidate.
+// The scheme's own test on every candidate. With the number-density test `flags` may be
+// `candidates` itself (each particle is read, then written).
 std::size_t detectByScheme(const FreeSurfaceSettings& settings, const KernelConstants& kernel,
                            const NeighbourList& list, std::span<const Vector> positions,
                            std::span<const scalar> n, Mask candidates, Mask coverMask,
@@ -262,10 +263,8 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
     // cost: the number-density test is cheaper than the count, so the count runs on the
     // particles it flags; the covered circle costs more, so it runs on those the count
     // does not keep.
-    FreeSurfaceSettings byDensity = settings;
-    byDensity.scheme = FreeSurfaceScheme::numberDensity;
     if (settings.scheme == FreeSurfaceScheme::numberDensity) {
-        detectByScheme(byDensity, kernel, list, positions, n, candidates, coverMask, flags);
+        detectByScheme(settings, kernel, list, positions, n, candidates, coverMask, flags);
         return markUndecided(settings, kernel, list, flags, fluid, coverMask, flags);
     }
     // The covered circle decides the fluid particles the count leaves; the wall particles it
@@ -281,12 +280,14 @@ std::size_t detectFreeSurface(const FreeSurfaceSettings& settings, const KernelC
         undecidedWalls[i] = undecidedFluid[i] && !fluid[i];
         undecidedFluid[i] = undecidedFluid[i] && fluid[i];
     }
-    std::vector<std::uint8_t> wallFlags(list.particleCount());
-    std::size_t surface = detectByScheme(byDensity, kernel, list, positions, n, undecidedWalls, coverMask, wallFlags);
+    FreeSurfaceSettings byDensity = settings;
+    byDensity.scheme = FreeSurfaceScheme::numberDensity;
+    std::size_t surface =
+        detectByScheme(byDensity, kernel, list, positions, n, undecidedWalls, coverMask, undecidedWalls);
     surface += detectByScheme(settings, kernel, list, positions, n, undecidedFluid, coverMask, flags);
 #pragma omp parallel for schedule(static) if (count > parallelThreshold)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-        flags[i] = flags[i] || wallFlags[i];
+        flags[i] = flags[i] || undecidedWalls[i];
     }
     return surface;
 }

@@ -25,7 +25,11 @@
 //     cheaper of the two decides first: the count runs on the particles the number-density
 //     test flags, and the covered circle only on those the count does not keep (the same
 //     flags; on the dam break the covered circle then costs 0.04 us per particle-step
-//     instead of 0.97).
+//     instead of 0.97). With the count, the covered circle decides the fluid particles it
+//     leaves and the number density the wall particles: a wall particle's circle is
+//     covered by its own wall above the water line too, so the circle cannot see the water
+//     end beside it (a thin floating box's water-line row, kept interior, took the density
+//     deficit's negative pressure into the box and the box sank below its draft).
 //
 // Usage (system/mpsSchemes)
 //     freeSurface        numberDensity;    // numberDensity (default) | coveredCircle

@@ -46,8 +46,8 @@
 //     covered circle the wall particles it leaves are tested by number density (a wall
 //     particle's circle is covered by its own wall above the water line too). Without it
 //     a pair drawn apart inside still water becomes a p = 0 hole that sucks its neighbours
-//     in: the 2D tank at l0 = 0.005 m broke up at its bed after 1.25 s. A wall particle needs a full neighbourhood (most of
-//     its neighbours are its own wall); the count keeps the wetted impact wall's particles
+//     in: the 2D tank at l0 = 0.005 m broke up at its bed after 1.25 s. A wall particle
+//     needs a full neighbourhood (most of its neighbours are its own wall); the count keeps the wetted impact wall's particles
 //     from flickering to p = 0 (the dam break's P1 noise 0.66 to 0.47-0.50), where 0.9 on
 //     them too overdamped a floating box's heave (docs/history.md, "Issue 16, eighth and
 //     ninth measurements"). `neighbours 0` is the plain test (the paper's).
